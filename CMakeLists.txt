@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.18)
+project(crankfilm VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CRANKFILM_WERROR "Treat compiler warnings as errors" OFF)
+option(CRANKFILM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# POSIX.1-2008 (clock_gettime, mkdtemp, sigaction, strdup) on top of C11.
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+
+include(GNUInstallDirs)
+include(CTest)
+
+# ---------------------------------------------------------------- warnings
+set(CRANKFILM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+    -Wmissing-prototypes -Wno-unused-parameter)
+if(CRANKFILM_WERROR)
+  list(APPEND CRANKFILM_WARNINGS -Werror)
+endif()
+if(CRANKFILM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ------------------------------------------------------------ dependencies
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
+find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
+find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
+foreach(lib cvodes nvecserial sunmatrixdense sunlinsoldense)
+  find_library(SUNDIALS_${lib}_LIBRARY sundials_${lib} REQUIRED)
+  list(APPEND SUNDIALS_LIBRARIES ${SUNDIALS_${lib}_LIBRARY})
+endforeach()
+
+# ----------------------------------------------------------------- library
+file(GLOB CRANKFILM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
+add_library(crankfilm ${CRANKFILM_SOURCES})
+target_include_directories(crankfilm
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${UDUNITS2_INCLUDE_DIR} ${SUNDIALS_INCLUDE_DIR})
+target_compile_options(crankfilm PRIVATE ${CRANKFILM_WARNINGS})
+target_compile_definitions(crankfilm PRIVATE
+  CRANKFILM_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(crankfilm
+  PRIVATE PkgConfig::INIH PkgConfig::CJSON ${UDUNITS2_LIBRARY} ${SUNDIALS_LIBRARIES}
+  PUBLIC m)
+set_target_properties(crankfilm PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# ---------------------------------------------------------- command line
+file(GLOB CRANKFILM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
+add_executable(crankfilm_cli ${CRANKFILM_CLI_SOURCES})
+set_target_properties(crankfilm_cli PROPERTIES OUTPUT_NAME crankfilm)
+target_compile_options(crankfilm_cli PRIVATE ${CRANKFILM_WARNINGS})
+target_compile_definitions(crankfilm_cli PRIVATE
+  CRANKFILM_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(crankfilm_cli PRIVATE crankfilm PkgConfig::CJSON)
+
+# ------------------------------------------------------------------ install
+install(TARGETS crankfilm crankfilm_cli
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/crankfilm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+configure_file(crankfilm.pc.in crankfilm.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/crankfilm.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# -------------------------------------------------------------------- tests
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,66 @@
+/*
+ * crankfilm — case files (INI, read with inih; values with units through
+ * udunits2).  docs/config.md lists every section and key.
+ *
+ * The config module fills a cf_case and knows nothing of the physics beyond
+ * the structs it fills: range checks carry the file, line, key and value;
+ * the physics modules' own checks (assembly, table coverage) are run here
+ * too so that their failures can be reported against the line that set the
+ * value.
+ */
+#ifndef CRANKFILM_CONFIG_H
+#define CRANKFILM_CONFIG_H
+
+#include <stdio.h>
+#include "crankfilm/ideal.h"
+#include "crankfilm/mechanism.h"
+#include "crankfilm/status.h"
+#include "crankfilm/table.h"
+#include "crankfilm/units.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A table read from a file, with where it came from. */
+typedef struct {
+    cf_table *table;        /* NULL if unused */
+    char *path;             /* as resolved against the case file's folder */
+} cf_case_table;
+
+typedef struct {
+    char *source_path;      /* the case file */
+    char *title;            /* [case] title, may be empty */
+    cf_mechanism mechanism;
+    cf_drive drive;         /* drive.speed_table points into speed_table */
+    cf_load load;           /* load.table points into load_table */
+    cf_run_options run;
+    cf_case_table speed_table;
+    cf_case_table load_table;
+} cf_case;
+
+/* Reads and validates a case file.  On error *out is NULL and err names the
+ * file, line, key, value and what was expected. */
+cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out,
+                       cf_error *err);
+void cf_case_free(cf_case *c);
+
+/* Reads a table file: '#' comments, a header line naming each column with
+ * its unit in brackets ("crank_angle [deg], pressure [bar]"), then rows of
+ * numbers separated by commas or blanks.  Column k is converted to
+ * si_units[k].  period as in cf_table_create. */
+cf_status cf_table_load(const char *path, const cf_units *units,
+                        size_t ncols, const char *const *si_units,
+                        double period, cf_table **table, cf_error *err);
+
+/* Writes the resolved case: every key, every value in SI, defaults filled
+ * in, as a case file that cf_case_load reads back to the same cf_case.
+ * Tables are copied beside it (SI units in their headers) and referenced by
+ * their new names, so the folder is self-contained. */
+cf_status cf_case_write_resolved(const cf_case *c, const char *directory,
+                                 const char *ini_name, cf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,42 @@
+/*
+ * crankfilm — physical values with units, through udunits2.
+ *
+ * A value is a number optionally followed by a unit: "0.5 mm", "5000 rpm",
+ * "0.4 Pa.s", "-9.81 m/s^2".  Without a unit the number is SI.  The unit
+ * must convert to the expected SI unit; "rpm" is a rotation per minute
+ * (2 pi rad/min).  Because udunits2 counts radians as dimensionless, Hz and
+ * 1/s would silently convert to rad/s one-to-one; for angular quantities
+ * such units are refused (write rpm, rev/s or rad/s).
+ */
+#ifndef CRANKFILM_UNITS_H
+#define CRANKFILM_UNITS_H
+
+#include "crankfilm/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct cf_units cf_units;
+
+/* Loads udunits2's unit database (UDUNITS2_XML_PATH or the default). */
+cf_status cf_units_create(cf_units **units, cf_error *err);
+void cf_units_free(cf_units *units);
+
+/* Parses `text` and converts it to `si_unit` (a udunits2 string such as
+ * "m", "kg.m2", "rad/s", "Pa", "N.m.s/rad", "1").  Fails with CF_ERR_UNITS
+ * (unknown unit, wrong dimension) or CF_ERR_INVALID (not a finite number);
+ * the message says what was expected but not where: the caller adds that. */
+cf_status cf_units_parse(const cf_units *units, const char *text,
+                         const char *si_unit, double *value, cf_error *err);
+
+/* Factor and offset to convert a value in `unit` to `si_unit`
+ * (si = factor * value + offset).  Used for table columns. */
+cf_status cf_units_converter(const cf_units *units, const char *unit,
+                             const char *si_unit, double *factor,
+                             double *offset, cf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
