@@ -1,0 +1,318 @@
+/*
+ * The ideal slider–crank: Eksergian's equation, inverse dynamics, joint
+ * reactions and the CVODE driver (ideal.h, MODEL.md §2).
+ *
+ * Departure from MODEL.md §2: the generalized force there omits the
+ * slider's weight.  With gravity along the guide (a vertical engine) it
+ * contributes m3 g_x x_B', which is included here; with the default gravity
+ * (0, -9.81) it vanishes.  The potential energy includes the slider too.
+ */
+#include "crankfilm/ideal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+
+struct cf_ideal {
+    cf_mechanism mechanism;
+    cf_drive drive;
+    cf_load load;
+    /* Speed table: integral of omega from the table's first row to each
+     * row, so theta(t) is one lookup (cf_ideal_prescribed). */
+    double *speed_integral;
+};
+
+/* ---------------------------------------------------------------- model */
+
+cf_status cf_ideal_create(const cf_mechanism *mechanism, const cf_drive *drive,
+                          const cf_load *load, cf_ideal **model, cf_error *err)
+{
+    *model = NULL;
+    cf_status status = cf_mechanism_check(mechanism, err);
+    if (status == CF_OK)
+        status = cf_drive_check(drive, err);
+    if (status == CF_OK)
+        status = cf_load_check(load, mechanism, err);
+    if (status != CF_OK)
+        return status;
+
+    cf_ideal *m = calloc(1, sizeof *m);
+    if (!m)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory creating the ideal model");
+    m->mechanism = *mechanism;
+    m->drive = *drive;
+    m->load = *load;
+    if (drive->type == CF_DRIVE_SPEED_TABLE) {
+        const cf_table *table = drive->speed_table;
+        size_t rows = cf_table_rows(table);
+        m->speed_integral = malloc(rows * sizeof *m->speed_integral);
+        if (!m->speed_integral) {
+            free(m);
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the speed table");
+        }
+        m->speed_integral[0] = 0.0;
+        for (size_t i = 1; i < rows; ++i) {
+            double dt = cf_table_value(table, i, 0) - cf_table_value(table, i - 1, 0);
+            double mean = 0.5 * (cf_table_value(table, i, 1) + cf_table_value(table, i - 1, 1));
+            m->speed_integral[i] = m->speed_integral[i - 1] + dt * mean;
+        }
+    }
+    *model = m;
+    return CF_OK;
+}
+
+void cf_ideal_free(cf_ideal *model)
+{
+    if (!model)
+        return;
+    free(model->speed_integral);
+    free(model);
+}
+
+const cf_mechanism *cf_ideal_mechanism(const cf_ideal *model) { return &model->mechanism; }
+const cf_drive *cf_ideal_drive(const cf_ideal *model) { return &model->drive; }
+const cf_load *cf_ideal_load(const cf_ideal *model) { return &model->load; }
+
+/* I = J1 + m1 a1^2 + Jf + m2 |G2'|^2 + J2 phi'^2 + m3 x'^2 and
+ * C = m2 G2'.G2'' + J2 phi' phi'' + m3 x' x'' (MODEL.md §2). */
+static void inertia_terms(const cf_mechanism *m, const cf_kinematics *k,
+                          double *inertia, double *inertia_rate)
+{
+    const double *g2d1 = k->rod_cg_d1, *g2d2 = k->rod_cg_d2;
+    *inertia = m->crank_inertia + m->crank_mass * m->crank_cg * m->crank_cg +
+               m->flywheel_inertia +
+               m->rod_mass * (g2d1[0] * g2d1[0] + g2d1[1] * g2d1[1]) +
+               m->rod_inertia * k->phi_d1 * k->phi_d1 +
+               m->slider_mass * k->x_d1 * k->x_d1;
+    *inertia_rate = m->rod_mass * (g2d1[0] * g2d2[0] + g2d1[1] * g2d2[1]) +
+                    m->rod_inertia * k->phi_d1 * k->phi_d2 +
+                    m->slider_mass * k->x_d1 * k->x_d2;
+}
+
+cf_status cf_ideal_inertia(const cf_ideal *model, double theta, double *inertia,
+                           double *inertia_rate, cf_error *err)
+{
+    cf_kinematics k;
+    cf_status status = cf_kinematics_eval(&model->mechanism, model->mechanism.offset,
+                                          0.0, theta, 0.0, 0.0, &k, err);
+    if (status != CF_OK)
+        return status;
+    inertia_terms(&model->mechanism, &k, inertia, inertia_rate);
+    return CF_OK;
+}
+
+double cf_ideal_drive_torque(const cf_ideal *model, double t, double theta,
+                             double omega)
+{
+    const cf_drive *d = &model->drive;
+    switch (d->type) {
+    case CF_DRIVE_TORQUE: return d->torque;
+    case CF_DRIVE_MOTOR: return d->motor_gain * (d->synchronous_speed - omega);
+    case CF_DRIVE_CALLBACK: return d->torque_fn(t, theta, omega, d->torque_user);
+    case CF_DRIVE_SPEED:
+    case CF_DRIVE_SPEED_TABLE: return 0.0;
+    }
+    return 0.0;
+}
+
+cf_status cf_ideal_prescribed(const cf_ideal *model, double t, double *theta,
+                              double *omega, double *alpha, cf_error *err)
+{
+    const cf_drive *d = &model->drive;
+    if (d->type == CF_DRIVE_SPEED) {
+        *theta = d->initial_angle + d->speed * t;
+        *omega = d->speed;
+        *alpha = 0.0;
+        return CF_OK;
+    }
+    if (d->type != CF_DRIVE_SPEED_TABLE)
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "drive type %s does not prescribe the crank's motion",
+                            cf_drive_type_name(d->type));
+    const cf_table *table = d->speed_table;
+    if (!cf_table_contains(table, t))
+        return cf_error_set(err, CF_ERR_TABLE,
+                            "the speed table covers t = %.9g..%.9g s, not t = %.9g s",
+                            cf_table_first(table), cf_table_last(table), t);
+    /* Locate t's segment; theta is the trapezoid integral to its start plus
+     * the exact integral of the linear speed within it. */
+    size_t rows = cf_table_rows(table), lo = 0, hi = rows - 1;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (cf_table_value(table, mid, 0) <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double w = cf_table_eval(table, 1, t);
+    double t_lo = cf_table_value(table, lo, 0);
+    double integral_t = model->speed_integral[lo] +
+                        (t - t_lo) * 0.5 * (cf_table_value(table, lo, 1) + w);
+    /* The same integral to t = 0, where theta = initial_angle. */
+    double theta0_integral = 0.0;
+    {
+        size_t l0 = 0, h0 = rows - 1;
+        while (h0 - l0 > 1) {
+            size_t mid = l0 + (h0 - l0) / 2;
+            if (cf_table_value(table, mid, 0) <= 0.0)
+                l0 = mid;
+            else
+                h0 = mid;
+        }
+        double w0 = cf_table_eval(table, 1, 0.0);
+        double t0 = cf_table_value(table, l0, 0);
+        theta0_integral = model->speed_integral[l0] +
+                          (0.0 - t0) * 0.5 * (cf_table_value(table, l0, 1) + w0);
+    }
+    *theta = d->initial_angle + integral_t - theta0_integral;
+    *omega = w;
+    *alpha = cf_table_slope(table, 1, t);
+    return CF_OK;
+}
+
+/* Generalized force other than the drive torque, and the inertia terms, at
+ * (theta, omega):  Q_rest = -c omega + F_s x' + g.(m1 G1' + m2 G2') + m3 g_x x'. */
+typedef struct {
+    cf_kinematics kin;      /* evaluated with alpha = 0 */
+    double inertia, inertia_rate;
+    double load_force;
+    double q_rest;
+} dynamics_terms;
+
+static cf_status dynamics(const cf_ideal *model, double theta, double omega,
+                          dynamics_terms *dt, cf_error *err)
+{
+    const cf_mechanism *m = &model->mechanism;
+    cf_status status = cf_kinematics_eval(m, m->offset, 0.0, theta, omega, 0.0,
+                                          &dt->kin, err);
+    if (status != CF_OK)
+        return status;
+    inertia_terms(m, &dt->kin, &dt->inertia, &dt->inertia_rate);
+    const cf_kinematics *k = &dt->kin;
+    dt->load_force = cf_load_force(&model->load, m, theta, k->x, k->x_dot);
+    const double *g = m->gravity;
+    double gravity_force = g[0] * (m->crank_mass * k->crank_cg_d1[0] +
+                                   m->rod_mass * k->rod_cg_d1[0] +
+                                   m->slider_mass * k->x_d1) +
+                           g[1] * (m->crank_mass * k->crank_cg_d1[1] +
+                                   m->rod_mass * k->rod_cg_d1[1]);
+    dt->q_rest = -m->crank_damping * omega + dt->load_force * k->x_d1 + gravity_force;
+    return CF_OK;
+}
+
+/* Newton–Euler, body by body from the slider inwards (ideal.h for the sign
+ * conventions):
+ *   slider  m3 (x'', 0) = F_B + (F_s, N) + m3 g
+ *   rod     m2 a_G2 = F_A - F_B + m2 g,
+ *           J2 phi'' = (A - G2) x F_A - (B - G2) x F_B
+ *   crank   m1 a_G1 = F_O - F_A + m1 g
+ * With u = (cos phi, sin phi), A - G2 = -a2 u and B - G2 = (l - a2) u the
+ * rod's moment equation gives u x F_B once F_A is eliminated. */
+static void reactions(const cf_mechanism *m, const cf_kinematics *k,
+                      double load_force, cf_ideal_sample *s)
+{
+    const double *g = m->gravity;
+    const double l = m->rod_length, a2 = m->rod_cg;
+    double u[2] = {cos(k->phi), sin(k->phi)};
+
+    double fb_x = m->slider_mass * (k->x_ddot - g[0]) - load_force;
+    double p[2] = {m->rod_mass * (k->rod_cg_acc[0] - g[0]),
+                   m->rod_mass * (k->rod_cg_acc[1] - g[1])};
+    double u_cross_p = u[0] * p[1] - u[1] * p[0];
+    double u_cross_fb = -(m->rod_inertia * k->phi_ddot + a2 * u_cross_p) / l;
+    double fb_y = (u_cross_fb + u[1] * fb_x) / u[0];
+
+    s->reaction_b[0] = fb_x;
+    s->reaction_b[1] = fb_y;
+    s->guide_normal = -fb_y - m->slider_mass * g[1];
+    s->reaction_a[0] = p[0] + fb_x;
+    s->reaction_a[1] = p[1] + fb_y;
+    s->reaction_o[0] = m->crank_mass * (k->crank_cg_acc[0] - g[0]) + s->reaction_a[0];
+    s->reaction_o[1] = m->crank_mass * (k->crank_cg_acc[1] - g[1]) + s->reaction_a[1];
+}
+
+cf_status cf_ideal_evaluate(const cf_ideal *model, double t, double theta,
+                            double omega, cf_ideal_sample *s, cf_error *err)
+{
+    const cf_mechanism *m = &model->mechanism;
+    dynamics_terms dt;
+    cf_status status = dynamics(model, theta, omega, &dt, err);
+    if (status != CF_OK)
+        return status;
+
+    double alpha, torque;
+    if (cf_drive_is_prescribed(&model->drive)) {
+        double theta_p, omega_p;
+        status = cf_ideal_prescribed(model, t, &theta_p, &omega_p, &alpha, err);
+        if (status != CF_OK)
+            return status;
+        /* Inverse dynamics: the torque that makes Eksergian's equation hold. */
+        torque = dt.inertia * alpha + dt.inertia_rate * omega * omega - dt.q_rest;
+    } else {
+        torque = cf_ideal_drive_torque(model, t, theta, omega);
+        alpha = (torque + dt.q_rest - dt.inertia_rate * omega * omega) / dt.inertia;
+    }
+
+    memset(s, 0, sizeof *s);
+    s->t = t;
+    status = cf_kinematics_eval(m, m->offset, 0.0, theta, omega, alpha, &s->kin, err);
+    if (status != CF_OK)
+        return status;
+    s->drive_torque = torque;
+    s->load_force = dt.load_force;
+    reactions(m, &s->kin, dt.load_force, s);
+
+    const cf_kinematics *k = &s->kin;
+    double crank_about_o = m->crank_inertia + m->crank_mass * m->crank_cg * m->crank_cg +
+                           m->flywheel_inertia;
+    double v2 = k->rod_cg_vel[0] * k->rod_cg_vel[0] + k->rod_cg_vel[1] * k->rod_cg_vel[1];
+    s->kinetic = 0.5 * (crank_about_o * omega * omega + m->rod_mass * v2 +
+                        m->rod_inertia * k->phi_dot * k->phi_dot +
+                        m->slider_mass * k->x_dot * k->x_dot);
+    const double *g = m->gravity;
+    s->potential = -(g[0] * (m->crank_mass * k->crank_cg[0] + m->rod_mass * k->rod_cg[0] +
+                             m->slider_mass * k->x) +
+                     g[1] * (m->crank_mass * k->crank_cg[1] + m->rod_mass * k->rod_cg[1] +
+                             m->slider_mass * m->offset));
+    return CF_OK;
+}
+
+/* --------------------------------------------------------------- options */
+
+void cf_run_options_default(cf_run_options *o)
+{
+    *o = (cf_run_options){
+        .end_type = CF_END_REVOLUTIONS, .end_time = 0.0, .revolutions = 1.0,
+        .grid_type = CF_GRID_ANGLE, .grid_step = CF_PI / 180.0,
+        .rtol = 1e-8, .atol = 1e-10, .max_step = 0.0, .max_steps = 10000000,
+    };
+}
+
+cf_status cf_run_options_check(const cf_run_options *o, cf_error *err)
+{
+    if (o->end_type == CF_END_TIME && !(isfinite(o->end_time) && o->end_time > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "duration = %.17g s: expected a "
+                            "positive duration", o->end_time);
+    if (o->end_type == CF_END_REVOLUTIONS &&
+        !(isfinite(o->revolutions) && o->revolutions > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "revolutions = %.17g: expected a "
+                            "positive number of revolutions", o->revolutions);
+    if (!(isfinite(o->grid_step) && o->grid_step > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "output step = %.17g: expected a "
+                            "positive step", o->grid_step);
+    if (!(isfinite(o->rtol) && o->rtol > 0 && o->rtol < 1))
+        return cf_error_set(err, CF_ERR_INVALID, "rtol = %.17g: expected 0 < rtol < 1",
+                            o->rtol);
+    if (!(isfinite(o->atol) && o->atol > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "atol = %.17g: expected atol > 0",
+                            o->atol);
+    if (!(isfinite(o->max_step) && o->max_step >= 0))
+        return cf_error_set(err, CF_ERR_INVALID, "max_step = %.17g s: expected "
+                            "max_step >= 0 (0: no limit)", o->max_step);
+    if (o->max_steps < 0)
+        return cf_error_set(err, CF_ERR_INVALID, "max_steps = %ld: expected "
+                            "max_steps >= 0 (0: no limit)", o->max_steps);
+    return CF_OK;
+}
