@@ -1,0 +1,631 @@
+/*
+ * Result files (output.h): atomic files, the time-series CSV, the summary
+ * accumulator and summary.json.  docs/output.md is the user's description.
+ */
+#define _POSIX_C_SOURCE 200809L   /* mkdir, stat */
+
+#include "crankfilm/output.h"
+
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+
+#ifndef CRANKFILM_VERSION_STRING
+#define CRANKFILM_VERSION_STRING "unknown"
+#endif
+
+static const double cf_pi = 3.14159265358979323846;
+
+static char *cf_strdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *copy = malloc(n);
+    if (copy)
+        memcpy(copy, s, n);
+    return copy;
+}
+
+/* ------------------------------------------------------------ directories */
+
+static cf_status make_one(const char *path, const char *full, cf_error *err)
+{
+    struct stat st;
+    if (mkdir(path, 0777) == 0)
+        return CF_OK;
+    int saved = errno;
+    /* EEXIST covers both an existing directory (fine) and a file in the way;
+     * other errors (EACCES on an existing parent) are judged by stat too. */
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            return CF_OK;
+        return cf_error_set(err, CF_ERR_IO,
+                            "cannot create directory %s: %s exists and is not a directory",
+                            full, path);
+    }
+    return cf_error_set(err, CF_ERR_IO, "cannot create directory %s: %s: %s",
+                        full, path, strerror(saved));
+}
+
+cf_status cf_output_make_directory(const char *path, cf_error *err)
+{
+    if (!path || !*path)
+        return cf_error_set(err, CF_ERR_INVALID, "empty directory name");
+    char *work = cf_strdup(path);
+    if (!work)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory creating directory %s", path);
+    cf_status st = CF_OK;
+    /* Each prefix ending before a '/' is a parent; a leading '/' is the root. */
+    for (char *p = work + 1; *p && st == CF_OK; ++p) {
+        if (*p == '/' && p[-1] != '/') {
+            *p = '\0';
+            st = make_one(work, path, err);
+            *p = '/';
+        }
+    }
+    if (st == CF_OK)
+        st = make_one(work, path, err);
+    free(work);
+    return st;
+}
+
+/* ----------------------------------------------------------- atomic files */
+
+struct cf_atomic_file {
+    FILE *stream;
+    char *path;
+    char *partial;
+};
+
+static char *join_path(const char *directory, const char *name, const char *suffix)
+{
+    size_t nd = directory ? strlen(directory) : 0;
+    size_t n = nd + 1 + strlen(name) + strlen(suffix) + 1;
+    char *s = malloc(n);
+    if (!s)
+        return NULL;
+    if (nd == 0)
+        snprintf(s, n, "%s%s", name, suffix);
+    else if (directory[nd - 1] == '/')
+        snprintf(s, n, "%s%s%s", directory, name, suffix);
+    else
+        snprintf(s, n, "%s/%s%s", directory, name, suffix);
+    return s;
+}
+
+static void atomic_free(cf_atomic_file *f)
+{
+    free(f->path);
+    free(f->partial);
+    free(f);
+}
+
+cf_status cf_atomic_open(const char *directory, const char *name,
+                         cf_atomic_file **file, cf_error *err)
+{
+    *file = NULL;
+    if (!name || !*name)
+        return cf_error_set(err, CF_ERR_INVALID, "empty output file name");
+    cf_atomic_file *f = calloc(1, sizeof *f);
+    if (!f)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory opening %s", name);
+    f->path = join_path(directory, name, "");
+    f->partial = join_path(directory, name, ".partial");
+    if (!f->path || !f->partial) {
+        atomic_free(f);
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory opening %s", name);
+    }
+    f->stream = fopen(f->partial, "w");
+    if (!f->stream) {
+        cf_status st = cf_error_set(err, CF_ERR_IO, "cannot write %s: %s",
+                                    f->partial, strerror(errno));
+        atomic_free(f);
+        return st;
+    }
+    *file = f;
+    return CF_OK;
+}
+
+FILE *cf_atomic_stream(cf_atomic_file *file) { return file->stream; }
+const char *cf_atomic_path(const cf_atomic_file *file) { return file->path; }
+const char *cf_atomic_partial_path(const cf_atomic_file *file) { return file->partial; }
+
+cf_status cf_atomic_commit(cf_atomic_file *file, cf_error *err)
+{
+    cf_status st = CF_OK;
+    /* fflush reports a full disk for buffered data; ferror catches a failed
+     * write the caller did not check; fclose can fail on NFS and the like. */
+    int failed = fflush(file->stream) != 0;
+    int saved = errno;
+    if (!failed && ferror(file->stream)) {
+        failed = 1;
+        saved = EIO;
+    }
+    if (fclose(file->stream) != 0 && !failed) {
+        failed = 1;
+        saved = errno;
+    }
+    file->stream = NULL;
+    if (failed) {
+        st = cf_error_set(err, CF_ERR_IO, "writing %s failed: %s", file->partial,
+                          strerror(saved));
+        remove(file->partial);
+    } else if (rename(file->partial, file->path) != 0) {
+        st = cf_error_set(err, CF_ERR_IO, "cannot rename %s to %s: %s",
+                          file->partial, file->path, strerror(errno));
+        remove(file->partial);
+    }
+    atomic_free(file);
+    return st;
+}
+
+void cf_atomic_discard(cf_atomic_file *file)
+{
+    if (!file)
+        return;
+    if (file->stream)
+        fclose(file->stream);
+    remove(file->partial);
+    atomic_free(file);
+}
+
+/* ---------------------------------------------------------- time series */
+
+/* One table drives both the header and the rows, so they cannot drift. */
+typedef double (*column_fn)(const cf_ideal_sample *s);
+
+#define COLUMN(fn_name, expr) \
+    static double fn_name(const cf_ideal_sample *s) { return (expr); }
+COLUMN(col_t, s->t)
+COLUMN(col_theta, s->kin.theta)
+COLUMN(col_theta_deg, s->kin.theta * (180.0 / cf_pi))
+COLUMN(col_omega, s->kin.omega)
+COLUMN(col_alpha, s->kin.alpha)
+COLUMN(col_phi, s->kin.phi)
+COLUMN(col_phi_dot, s->kin.phi_dot)
+COLUMN(col_phi_ddot, s->kin.phi_ddot)
+COLUMN(col_x, s->kin.x)
+COLUMN(col_x_dot, s->kin.x_dot)
+COLUMN(col_x_ddot, s->kin.x_ddot)
+COLUMN(col_drive_torque, s->drive_torque)
+COLUMN(col_load_force, s->load_force)
+COLUMN(col_ro_x, s->reaction_o[0])
+COLUMN(col_ro_y, s->reaction_o[1])
+COLUMN(col_ra_x, s->reaction_a[0])
+COLUMN(col_ra_y, s->reaction_a[1])
+COLUMN(col_rb_x, s->reaction_b[0])
+COLUMN(col_rb_y, s->reaction_b[1])
+COLUMN(col_guide_normal, s->guide_normal)
+COLUMN(col_kinetic, s->kinetic)
+COLUMN(col_potential, s->potential)
+COLUMN(col_work_drive, s->work_drive)
+COLUMN(col_work_damping, s->work_damping)
+COLUMN(col_work_load, s->work_load)
+#undef COLUMN
+
+static const struct {
+    const char *name;
+    column_fn value;
+} timeseries_columns[] = {
+    {"t [s]", col_t},
+    {"theta [rad]", col_theta},
+    {"theta_deg [deg]", col_theta_deg},
+    {"omega [rad/s]", col_omega},
+    {"alpha [rad/s^2]", col_alpha},
+    {"phi [rad]", col_phi},
+    {"phi_dot [rad/s]", col_phi_dot},
+    {"phi_ddot [rad/s^2]", col_phi_ddot},
+    {"x [m]", col_x},
+    {"x_dot [m/s]", col_x_dot},
+    {"x_ddot [m/s^2]", col_x_ddot},
+    {"drive_torque [N.m]", col_drive_torque},
+    {"load_force [N]", col_load_force},
+    {"reaction_o_x [N]", col_ro_x},
+    {"reaction_o_y [N]", col_ro_y},
+    {"reaction_a_x [N]", col_ra_x},
+    {"reaction_a_y [N]", col_ra_y},
+    {"reaction_b_x [N]", col_rb_x},
+    {"reaction_b_y [N]", col_rb_y},
+    {"guide_normal [N]", col_guide_normal},
+    {"kinetic [J]", col_kinetic},
+    {"potential [J]", col_potential},
+    {"work_drive [J]", col_work_drive},
+    {"work_damping [J]", col_work_damping},
+    {"work_load [J]", col_work_load},
+};
+#define NCOLUMNS (sizeof timeseries_columns / sizeof timeseries_columns[0])
+
+size_t cf_timeseries_column_count(void) { return NCOLUMNS; }
+
+const char *cf_timeseries_column(size_t index)
+{
+    return index < NCOLUMNS ? timeseries_columns[index].name : NULL;
+}
+
+static cf_status write_failed(cf_atomic_file *file, cf_error *err)
+{
+    return cf_error_set(err, CF_ERR_IO, "writing %s failed: %s",
+                        cf_atomic_partial_path(file), strerror(errno));
+}
+
+cf_status cf_timeseries_write_header(cf_atomic_file *file, cf_error *err)
+{
+    FILE *out = cf_atomic_stream(file);
+    for (size_t i = 0; i < NCOLUMNS; ++i) {
+        if (fputs(timeseries_columns[i].name, out) == EOF ||
+            fputc(i + 1 < NCOLUMNS ? ',' : '\n', out) == EOF)
+            return write_failed(file, err);
+    }
+    return CF_OK;
+}
+
+cf_status cf_timeseries_write_sample(cf_atomic_file *file,
+                                     const cf_ideal_sample *sample,
+                                     cf_error *err)
+{
+    double values[NCOLUMNS];
+    /* Checked before anything is written so that a refused row leaves no
+     * half line behind. */
+    for (size_t i = 0; i < NCOLUMNS; ++i) {
+        values[i] = timeseries_columns[i].value(sample);
+        if (!isfinite(values[i]))
+            return cf_error_set(err, CF_ERR_NONFINITE,
+                                "%s: the sample at t = %.10g s has a non-finite %s",
+                                cf_atomic_path(file),
+                                isfinite(sample->t) ? sample->t : 0.0,
+                                timeseries_columns[i].name);
+    }
+    FILE *out = cf_atomic_stream(file);
+    for (size_t i = 0; i < NCOLUMNS; ++i) {
+        if (fprintf(out, i + 1 < NCOLUMNS ? "%.10g," : "%.10g\n", values[i]) < 0)
+            return write_failed(file, err);
+    }
+    return CF_OK;
+}
+
+/* -------------------------------------------------------------- summary */
+
+static void peak_reset(cf_peak *p)
+{
+    p->value = NAN;
+    p->theta_deg = NAN;
+    p->t = NAN;
+}
+
+static double angle_deg_mod360(double theta)
+{
+    double deg = fmod(theta * (180.0 / cf_pi), 360.0);
+    if (deg < 0)
+        deg += 360.0;
+    if (deg >= 360.0)       /* -tiny + 360 rounds to 360 */
+        deg = 0.0;
+    return deg;
+}
+
+static void peak_update(cf_peak *p, double magnitude, const cf_ideal_sample *s)
+{
+    /* isnan first: the first sample always sets the peak. */
+    if (isnan(p->value) || magnitude > p->value) {
+        p->value = magnitude;
+        p->theta_deg = angle_deg_mod360(s->kin.theta);
+        p->t = s->t;
+    }
+}
+
+static void speed_reset(cf_speed_stats *s)
+{
+    s->min = s->max = s->mean = s->fluctuation = NAN;
+}
+
+static double fluctuation(double min, double max, double mean)
+{
+    return mean > 0 ? (max - min) / mean : NAN;
+}
+
+void cf_ideal_summary_init(cf_ideal_summary *summary)
+{
+    memset(summary, 0, sizeof *summary);
+    summary->t_first = summary->t_last = NAN;
+    peak_reset(&summary->drive_torque_peak);
+    summary->drive_torque_min = summary->drive_torque_max = NAN;
+    summary->drive_torque_mean = summary->drive_power_mean = NAN;
+    peak_reset(&summary->reaction_o_peak);
+    peak_reset(&summary->reaction_a_peak);
+    peak_reset(&summary->reaction_b_peak);
+    peak_reset(&summary->guide_normal_peak);
+    peak_reset(&summary->slider_acceleration_peak);
+    speed_reset(&summary->speed);
+    speed_reset(&summary->last_revolution_speed);
+    summary->last_revolution_index = -1;
+    summary->last_revolution_t_start = summary->last_revolution_t_end = NAN;
+    summary->energy_residual_max = summary->energy_residual_t = NAN;
+    summary->kinetic_max = NAN;
+}
+
+/* Index of the revolution the crank is in.  The small allowance puts a
+ * sample that lands a rounding error short of a boundary (as every sample
+ * of an angle grid does) into the revolution it closes. */
+static long revolution_of(double theta, double theta0)
+{
+    return (long)floor((theta - theta0) / (2 * cf_pi) + 1e-9);
+}
+
+void cf_ideal_summary_add(cf_ideal_summary *summary, const cf_ideal_sample *s)
+{
+    cf_ideal_summary *m = summary;
+    double omega = s->kin.omega;
+    double energy = s->kinetic + s->potential;
+    double work = s->work_drive - s->work_damping + s->work_load;
+
+    if (m->samples == 0) {
+        m->t_first = s->t;
+        m->acc.theta0 = s->kin.theta;
+        m->acc.energy0 = energy;
+        m->acc.work0 = work;
+        m->acc.work_drive_first = s->work_drive;
+        m->drive_torque_min = m->drive_torque_max = s->drive_torque;
+        m->speed.min = m->speed.max = omega;
+        m->acc.revolution = 0;
+        m->acc.rev_t_start = s->t;
+        m->acc.rev_min = m->acc.rev_max = omega;
+        m->energy_residual_max = -1.0;
+        m->kinetic_max = s->kinetic;
+    } else {
+        /* Trapezoid on the segment from the previous sample. */
+        const cf_ideal_sample *p = &m->acc.prev;
+        double dt = s->t - p->t;
+        double speed_area = 0.5 * (p->kin.omega + omega) * dt;
+        m->acc.torque_integral += 0.5 * (p->drive_torque + s->drive_torque) * dt;
+        m->acc.speed_integral += speed_area;
+        m->acc.rev_speed_integral += speed_area;
+
+        if (s->drive_torque < m->drive_torque_min) m->drive_torque_min = s->drive_torque;
+        if (s->drive_torque > m->drive_torque_max) m->drive_torque_max = s->drive_torque;
+        if (omega < m->speed.min) m->speed.min = omega;
+        if (omega > m->speed.max) m->speed.max = omega;
+        if (omega < m->acc.rev_min) m->acc.rev_min = omega;
+        if (omega > m->acc.rev_max) m->acc.rev_max = omega;
+        if (s->kinetic > m->kinetic_max) m->kinetic_max = s->kinetic;
+
+        long k = revolution_of(s->kin.theta, m->acc.theta0);
+        if (k > m->acc.revolution) {
+            /* This sample closes the current revolution and opens the next:
+             * it belongs to both. */
+            double duration = s->t - m->acc.rev_t_start;
+            m->has_last_revolution = 1;
+            m->last_revolution_index = m->acc.revolution;
+            m->last_revolution_t_start = m->acc.rev_t_start;
+            m->last_revolution_t_end = s->t;
+            m->last_revolution_speed.min = m->acc.rev_min;
+            m->last_revolution_speed.max = m->acc.rev_max;
+            m->last_revolution_speed.mean =
+                duration > 0 ? m->acc.rev_speed_integral / duration : omega;
+            m->last_revolution_speed.fluctuation =
+                fluctuation(m->acc.rev_min, m->acc.rev_max,
+                            m->last_revolution_speed.mean);
+            m->acc.revolution = k;
+            m->acc.rev_t_start = s->t;
+            m->acc.rev_min = m->acc.rev_max = omega;
+            m->acc.rev_speed_integral = 0;
+        }
+    }
+
+    peak_update(&m->drive_torque_peak, fabs(s->drive_torque), s);
+    peak_update(&m->reaction_o_peak, hypot(s->reaction_o[0], s->reaction_o[1]), s);
+    peak_update(&m->reaction_a_peak, hypot(s->reaction_a[0], s->reaction_a[1]), s);
+    peak_update(&m->reaction_b_peak, hypot(s->reaction_b[0], s->reaction_b[1]), s);
+    peak_update(&m->guide_normal_peak, fabs(s->guide_normal), s);
+    peak_update(&m->slider_acceleration_peak, fabs(s->kin.x_ddot), s);
+
+    double residual = fabs((energy - m->acc.energy0) - (work - m->acc.work0));
+    if (residual > m->energy_residual_max) {
+        m->energy_residual_max = residual;
+        m->energy_residual_t = s->t;
+    }
+
+    m->t_last = s->t;
+    m->acc.prev = *s;
+    ++m->samples;
+}
+
+void cf_ideal_summary_finish(cf_ideal_summary *summary)
+{
+    cf_ideal_summary *m = summary;
+    if (m->samples == 0)
+        return;
+    double duration = m->t_last - m->t_first;
+    const cf_ideal_sample *last = &m->acc.prev;
+    if (duration > 0) {
+        m->drive_torque_mean = m->acc.torque_integral / duration;
+        m->speed.mean = m->acc.speed_integral / duration;
+        /* The drive's work is a CVODE quadrature, more accurate than a
+         * trapezoid on T omega. */
+        m->drive_power_mean = (last->work_drive - m->acc.work_drive_first) / duration;
+    } else {
+        m->drive_torque_mean = last->drive_torque;
+        m->speed.mean = last->kin.omega;
+        m->drive_power_mean = last->drive_torque * last->kin.omega;
+    }
+    m->speed.fluctuation = fluctuation(m->speed.min, m->speed.max, m->speed.mean);
+}
+
+const char *cf_run_outcome_name(cf_status status)
+{
+    switch (status) {
+    case CF_OK: return "completed";
+    case CF_INTERRUPTED: return "interrupted";
+    default: return "failed";
+    }
+}
+
+/* ------------------------------------------------------------------ JSON */
+
+/* cJSON writes NaN as null already; doing it here says so on purpose: a
+ * quantity that has no value (no samples, a zero mean) is null. */
+static int add_number(cJSON *obj, const char *key, double value)
+{
+    cJSON *item = isfinite(value) ? cJSON_CreateNumber(value) : cJSON_CreateNull();
+    return item && cJSON_AddItemToObject(obj, key, item);
+}
+
+static int add_string(cJSON *obj, const char *key, const char *value)
+{
+    cJSON *item = value ? cJSON_CreateString(value) : cJSON_CreateNull();
+    return item && cJSON_AddItemToObject(obj, key, item);
+}
+
+static int add_long(cJSON *obj, const char *key, long value)
+{
+    return cJSON_AddNumberToObject(obj, key, (double)value) != NULL;
+}
+
+static cJSON *add_object(cJSON *parent, const char *key)
+{
+    return cJSON_AddObjectToObject(parent, key);
+}
+
+/* {"<quantity>_<unit>": v, "theta_deg": a, "t_s": t} */
+static int add_peak(cJSON *parent, const char *key, const char *value_key,
+                    const cf_peak *p)
+{
+    cJSON *o = add_object(parent, key);
+    return o && add_number(o, value_key, p->value) &&
+           add_number(o, "theta_deg", p->theta_deg) && add_number(o, "t_s", p->t);
+}
+
+static int add_speed(cJSON *o, const cf_speed_stats *s)
+{
+    return add_number(o, "min_rad_s", s->min) && add_number(o, "max_rad_s", s->max) &&
+           add_number(o, "mean_rad_s", s->mean) &&
+           add_number(o, "mean_rpm", s->mean * (60.0 / (2 * cf_pi))) &&
+           add_number(o, "fluctuation", s->fluctuation);
+}
+
+static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_info *info)
+{
+    int ok = add_string(root, "crankfilm_version", CRANKFILM_VERSION_STRING);
+
+    cJSON *c = add_object(root, "case");
+    ok = ok && c && add_string(c, "file", info->case_file) &&
+         add_string(c, "title", info->title);
+
+    ok = ok && add_string(root, "status", cf_run_outcome_name(info->status)) &&
+         add_string(root, "cf_status", cf_status_name(info->status)) &&
+         add_string(root, "message", info->message ? info->message : "");
+
+    if (info->end) {
+        cJSON *e = add_object(root, "stop");
+        ok = ok && e && add_number(e, "t_s", info->end->t) &&
+             add_number(e, "theta_rad", info->end->theta) &&
+             add_number(e, "theta_deg", info->end->theta * (180.0 / cf_pi)) &&
+             add_number(e, "revolutions", info->end->revolutions);
+    } else {
+        ok = ok && cJSON_AddNullToObject(root, "stop");
+    }
+
+    if (info->stats) {
+        const cf_run_stats *s = info->stats;
+        cJSON *g = add_object(root, "integrator");
+        ok = ok && g && add_long(g, "steps", s->steps) &&
+             add_long(g, "rhs_evals", s->rhs_evals) &&
+             add_long(g, "jac_evals", s->jac_evals) &&
+             add_long(g, "lin_setups", s->lin_setups) &&
+             add_long(g, "nonlin_iters", s->nonlin_iters) &&
+             add_long(g, "nonlin_conv_fails", s->nonlin_conv_fails) &&
+             add_long(g, "err_test_fails", s->err_test_fails) &&
+             add_long(g, "root_evals", s->root_evals) &&
+             add_long(g, "samples", s->samples) &&
+             add_number(g, "wall_s", s->wall_seconds);
+    } else {
+        ok = ok && cJSON_AddNullToObject(root, "integrator");
+    }
+
+    cJSON *r = add_object(root, "results");
+    ok = ok && r && add_long(r, "samples", m->samples) &&
+         add_number(r, "t_first_s", m->t_first) && add_number(r, "t_last_s", m->t_last);
+
+    cJSON *dt = r ? add_object(r, "drive_torque") : NULL;
+    ok = ok && dt && add_peak(dt, "peak", "abs_Nm", &m->drive_torque_peak) &&
+         add_number(dt, "min_Nm", m->drive_torque_min) &&
+         add_number(dt, "max_Nm", m->drive_torque_max) &&
+         add_number(dt, "mean_Nm", m->drive_torque_mean);
+    ok = ok && add_number(r, "drive_power_mean_W", m->drive_power_mean);
+
+    cJSON *re = r ? add_object(r, "reactions") : NULL;
+    ok = ok && re && add_peak(re, "o", "peak_N", &m->reaction_o_peak) &&
+         add_peak(re, "a", "peak_N", &m->reaction_a_peak) &&
+         add_peak(re, "b", "peak_N", &m->reaction_b_peak) &&
+         add_peak(re, "guide_normal", "peak_N", &m->guide_normal_peak);
+
+    ok = ok && r && add_peak(r, "slider_acceleration", "peak_abs_m_s2",
+                             &m->slider_acceleration_peak);
+
+    cJSON *sp = r ? add_object(r, "crank_speed") : NULL;
+    cJSON *whole = sp ? add_object(sp, "whole_run") : NULL;
+    ok = ok && whole && add_speed(whole, &m->speed);
+    if (m->has_last_revolution) {
+        cJSON *lr = sp ? add_object(sp, "last_revolution") : NULL;
+        ok = ok && lr && add_long(lr, "index", m->last_revolution_index) &&
+             add_number(lr, "t_start_s", m->last_revolution_t_start) &&
+             add_number(lr, "t_end_s", m->last_revolution_t_end) &&
+             add_speed(lr, &m->last_revolution_speed);
+    } else {
+        ok = ok && sp && cJSON_AddNullToObject(sp, "last_revolution");
+    }
+
+    cJSON *en = r ? add_object(r, "energy") : NULL;
+    ok = ok && en && add_number(en, "residual_max_abs_J", m->energy_residual_max) &&
+         add_number(en, "residual_max_t_s", m->energy_residual_t) &&
+         add_number(en, "kinetic_max_J", m->kinetic_max);
+    return ok;
+}
+
+cf_status cf_ideal_summary_to_json(const cf_ideal_summary *summary,
+                                   const cf_summary_info *info, char **text,
+                                   cf_error *err)
+{
+    *text = NULL;
+    cJSON *root = cJSON_CreateObject();
+    if (!root || !build_json(root, summary, info)) {
+        cJSON_Delete(root);
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory building the summary");
+    }
+    char *printed = cJSON_Print(root);
+    cJSON_Delete(root);
+    if (!printed)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory printing the summary");
+    /* cJSON allocates with malloc unless hooks are installed; copy anyway
+     * so the caller's free() is right whatever the hooks. */
+    *text = cf_strdup(printed);
+    cJSON_free(printed);
+    if (!*text)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory printing the summary");
+    return CF_OK;
+}
+
+cf_status cf_ideal_summary_write_json(const cf_ideal_summary *summary,
+                                      const cf_summary_info *info,
+                                      const char *directory, const char *name,
+                                      cf_error *err)
+{
+    char *text;
+    cf_status st = cf_ideal_summary_to_json(summary, info, &text, err);
+    if (st != CF_OK)
+        return st;
+    cf_atomic_file *f;
+    st = cf_atomic_open(directory, name, &f, err);
+    if (st == CF_OK) {
+        if (fputs(text, cf_atomic_stream(f)) == EOF ||
+            fputc('\n', cf_atomic_stream(f)) == EOF) {
+            st = write_failed(f, err);
+            cf_atomic_discard(f);
+        } else {
+            st = cf_atomic_commit(f, err);
+        }
+    }
+    free(text);
+    return st;
+}
