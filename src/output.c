@@ -18,7 +18,6 @@
 #define CRANKFILM_VERSION_STRING "unknown"
 #endif
 
-static const double cf_pi = 3.14159265358979323846;
 
 static char *cf_strdup(const char *s)
 {
@@ -181,7 +180,7 @@ typedef double (*column_fn)(const cf_ideal_sample *s);
     static double fn_name(const cf_ideal_sample *s) { return (expr); }
 COLUMN(col_t, s->t)
 COLUMN(col_theta, s->kin.theta)
-COLUMN(col_theta_deg, s->kin.theta * (180.0 / cf_pi))
+COLUMN(col_theta_deg, s->kin.theta * (180.0 / CF_PI))
 COLUMN(col_omega, s->kin.omega)
 COLUMN(col_alpha, s->kin.alpha)
 COLUMN(col_phi, s->kin.phi)
@@ -277,6 +276,8 @@ cf_status cf_timeseries_write_sample(cf_atomic_file *file,
                                 cf_atomic_path(file),
                                 isfinite(sample->t) ? sample->t : 0.0,
                                 timeseries_columns[i].name);
+        if (values[i] == 0.0)
+            values[i] = 0.0;    /* -0 prints as "-0": same number, noisier file */
     }
     FILE *out = cf_atomic_stream(file);
     for (size_t i = 0; i < NCOLUMNS; ++i) {
@@ -297,7 +298,7 @@ static void peak_reset(cf_peak *p)
 
 static double angle_deg_mod360(double theta)
 {
-    double deg = fmod(theta * (180.0 / cf_pi), 360.0);
+    double deg = fmod(theta * (180.0 / CF_PI), 360.0);
     if (deg < 0)
         deg += 360.0;
     if (deg >= 360.0)       /* -tiny + 360 rounds to 360 */
@@ -350,7 +351,7 @@ void cf_ideal_summary_init(cf_ideal_summary *summary)
  * of an angle grid does) into the revolution it closes. */
 static long revolution_of(double theta, double theta0)
 {
-    return (long)floor((theta - theta0) / (2 * cf_pi) + 1e-9);
+    return (long)floor((theta - theta0) / (2 * CF_PI) + 1e-9);
 }
 
 void cf_ideal_summary_add(cf_ideal_summary *summary, const cf_ideal_sample *s)
@@ -500,7 +501,7 @@ static int add_speed(cJSON *o, const cf_speed_stats *s)
 {
     return add_number(o, "min_rad_s", s->min) && add_number(o, "max_rad_s", s->max) &&
            add_number(o, "mean_rad_s", s->mean) &&
-           add_number(o, "mean_rpm", s->mean * (60.0 / (2 * cf_pi))) &&
+           add_number(o, "mean_rpm", s->mean * (60.0 / (2 * CF_PI))) &&
            add_number(o, "fluctuation", s->fluctuation);
 }
 
@@ -520,7 +521,7 @@ static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_i
         cJSON *e = add_object(root, "stop");
         ok = ok && e && add_number(e, "t_s", info->end->t) &&
              add_number(e, "theta_rad", info->end->theta) &&
-             add_number(e, "theta_deg", info->end->theta * (180.0 / cf_pi)) &&
+             add_number(e, "theta_deg", info->end->theta * (180.0 / CF_PI)) &&
              add_number(e, "revolutions", info->end->revolutions);
     } else {
         ok = ok && cJSON_AddNullToObject(root, "stop");

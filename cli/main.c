@@ -1,0 +1,537 @@
+/*
+ * crankfilm — the command-line program.
+ *
+ *   crankfilm run CASE.ini [-o DIR]    simulate, write DIR/{resolved.ini,
+ *                                      timeseries.csv, summary.json}
+ *   crankfilm check CASE.ini           validate a case file
+ *   crankfilm plot DIR                 gnuplot scripts and PNGs in DIR/plots
+ *
+ * Exit codes: 0 ok; 1 the run failed or was interrupted (results so far are
+ * kept); 2 bad input or usage (nothing was run).
+ */
+#define _POSIX_C_SOURCE 200809L   /* sigaction, isatty */
+
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "crankfilm/config.h"
+#include "crankfilm/ideal.h"
+#include "crankfilm/output.h"
+#include "crankfilm/units.h"
+
+#ifndef CRANKFILM_VERSION_STRING
+#define CRANKFILM_VERSION_STRING "unknown"
+#endif
+
+/* The one static of the program: a signal handler can do nothing else
+ * safely than set a flag, and the monitor callback polls it. */
+static volatile sig_atomic_t cli_stop_requested = 0;
+
+static void on_stop_signal(int signum)
+{
+    (void)signum;
+    cli_stop_requested = 1;
+}
+
+/* SA_RESETHAND: a second Ctrl-C, if the run does not stop soon enough,
+ * kills the program the usual way. */
+static void install_stop_handlers(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+
+/* ------------------------------------------------------------------ help */
+
+static const char usage_main[] =
+    "usage: crankfilm [--quiet] [--verbose] COMMAND [ARGS]\n"
+    "\n"
+    "Slider-crank dynamics (ideal joints now; a lubricated rod-slider pin to come).\n"
+    "\n"
+    "commands:\n"
+    "  run CASE.ini [-o DIR]   simulate a case; results in DIR (default out/CASE)\n"
+    "  check CASE.ini          validate a case file\n"
+    "  plot DIR                make plots of a run's results in DIR/plots\n"
+    "\n"
+    "options:\n"
+    "  -h, --help       show help (after a command: that command's help)\n"
+    "  -V, --version    show the version\n"
+    "  -q, --quiet      no progress bar, no summary; errors only\n"
+    "  -v, --verbose    also print the integrator's statistics\n"
+    "\n"
+    "exit codes: 0 ok, 1 run failed or interrupted (results kept),\n"
+    "            2 bad input or usage\n";
+
+static const char usage_run[] =
+    "usage: crankfilm run CASE.ini [-o DIR] [--quiet] [--verbose]\n"
+    "\n"
+    "Simulates the case and writes into DIR (default ./out/CASE, CASE being the\n"
+    "file name without .ini):\n"
+    "  resolved.ini     every parameter in SI, defaults filled in (runnable)\n"
+    "  timeseries.csv   one row per output sample\n"
+    "  summary.json     peaks, means, speed fluctuation, how the run ended\n"
+    "Ctrl-C stops the run; what was computed so far is kept (exit code 1).\n"
+    "\n"
+    "  -o, --output DIR   where to write the results\n"
+    "  -q, --quiet        no progress bar, no summary\n"
+    "  -v, --verbose      print the integrator's statistics after the run\n";
+
+static const char usage_check[] =
+    "usage: crankfilm check CASE.ini\n"
+    "\n"
+    "Reads and validates the case file without running it; prints\n"
+    "\"CASE.ini: ok\" and a one-line description.  Exit code 0 if the case is\n"
+    "valid, 2 (with the file, line and key in the message) if not.\n";
+
+static const char usage_plot[] =
+    "usage: crankfilm plot DIR\n"
+    "\n"
+    "Writes gnuplot scripts into DIR/plots (they read ../timeseries.csv by\n"
+    "column name, so they can be edited and rerun with `gnuplot NAME.gp`\n"
+    "in DIR/plots) and runs gnuplot to make the PNGs: slider position,\n"
+    "velocity and acceleration and drive torque against crank angle over the\n"
+    "last revolution, joint reactions and guide normal force, crank speed.\n"
+    "Exit code 1 if gnuplot is missing or fails (the scripts are kept).\n";
+
+/* ------------------------------------------------------------ arguments */
+
+typedef struct {
+    const char *command;
+    const char *positional[4];
+    int npositional;
+    const char *output_dir;
+    int help, version, quiet, verbose;
+} cli_args;
+
+static int parse_args(int argc, char **argv, cli_args *a)
+{
+    memset(a, 0, sizeof *a);
+    int options_done = 0;
+    for (int i = 1; i < argc; ++i) {
+        const char *arg = argv[i];
+        if (!options_done && arg[0] == '-' && arg[1] != '\0') {
+            if (!strcmp(arg, "--")) {
+                options_done = 1;
+            } else if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
+                a->help = 1;
+            } else if (!strcmp(arg, "-V") || !strcmp(arg, "--version")) {
+                a->version = 1;
+            } else if (!strcmp(arg, "-q") || !strcmp(arg, "--quiet")) {
+                a->quiet = 1;
+            } else if (!strcmp(arg, "-v") || !strcmp(arg, "--verbose")) {
+                a->verbose = 1;
+            } else if (!strcmp(arg, "-o") || !strcmp(arg, "--output")) {
+                if (i + 1 >= argc) {
+                    fprintf(stderr, "crankfilm: %s needs a directory\n", arg);
+                    return -1;
+                }
+                a->output_dir = argv[++i];
+            } else if (!strncmp(arg, "--output=", 9)) {
+                a->output_dir = arg + 9;
+            } else if (!strncmp(arg, "-o", 2)) {
+                a->output_dir = arg + 2;
+            } else {
+                fprintf(stderr, "crankfilm: unknown option %s (see crankfilm --help)\n",
+                        arg);
+                return -1;
+            }
+        } else if (!a->command) {
+            a->command = arg;
+        } else if (a->npositional < 4) {
+            a->positional[a->npositional++] = arg;
+        } else {
+            fprintf(stderr, "crankfilm: too many arguments (see crankfilm --help)\n");
+            return -1;
+        }
+    }
+    if (a->output_dir && !*a->output_dir) {
+        fprintf(stderr, "crankfilm: empty output directory\n");
+        return -1;
+    }
+    return 0;
+}
+
+/* ./out/<case file name without .ini> */
+static char *default_output_dir(const char *case_path)
+{
+    const char *base = strrchr(case_path, '/');
+    base = base ? base + 1 : case_path;
+    size_t n = strlen(base);
+    if (n > 4 && !strcmp(base + n - 4, ".ini"))
+        n -= 4;
+    if (n == 0) {
+        base = "case";
+        n = 4;
+    }
+    char *dir = malloc(n + 5);
+    if (dir)
+        snprintf(dir, n + 5, "out/%.*s", (int)n, base);
+    return dir;
+}
+
+/* ------------------------------------------------------------------ check */
+
+static void describe_case(FILE *out, const cf_case *c)
+{
+    char b1[32], b2[32], b3[32], b4[32];
+    const cf_mechanism *m = &c->mechanism;
+    const cf_drive *d = &c->drive;
+    const cf_run_options *r = &c->run;
+
+    if (c->title && *c->title)
+        fprintf(out, "  %s:", c->title);
+    else
+        fprintf(out, " ");
+    fprintf(out, " r %s m, l %s m, offset %s m; drive %s",
+            cli_num(b1, sizeof b1, m->crank_length, 6),
+            cli_num(b2, sizeof b2, m->rod_length, 6),
+            cli_num(b3, sizeof b3, m->offset, 6), cf_drive_type_name(d->type));
+    const double rpm = 60.0 / (2 * CF_PI);
+    switch (d->type) {
+    case CF_DRIVE_SPEED:
+        fprintf(out, " %s rpm", cli_num(b1, sizeof b1, d->speed * rpm, 6));
+        break;
+    case CF_DRIVE_TORQUE:
+        fprintf(out, " %s N.m", cli_num(b1, sizeof b1, d->torque, 6));
+        break;
+    case CF_DRIVE_MOTOR:
+        fprintf(out, " k %s N.m.s/rad, synchronous %s rpm",
+                cli_num(b1, sizeof b1, d->motor_gain, 6),
+                cli_num(b2, sizeof b2, d->synchronous_speed * rpm, 6));
+        break;
+    default:
+        break;
+    }
+    fprintf(out, "; load %s", cf_load_type_name(c->load.type));
+    if (r->end_type == CF_END_REVOLUTIONS)
+        fprintf(out, "; %s revolutions", cli_num(b1, sizeof b1, r->revolutions, 6));
+    else
+        fprintf(out, "; %s s", cli_num(b1, sizeof b1, r->end_time, 6));
+    if (r->grid_type == CF_GRID_ANGLE)
+        fprintf(out, ", output every %s deg",
+                cli_num(b4, sizeof b4, r->grid_step * 180.0 / CF_PI, 6));
+    else
+        fprintf(out, ", output every %s s", cli_num(b4, sizeof b4, r->grid_step, 6));
+    fprintf(out, "\n");
+}
+
+/* Loads a case; on failure prints the message (which names the file). */
+static int load_case(const char *path, cf_units **units, cf_case **c)
+{
+    cf_error err;
+    cf_error_clear(&err);
+    *c = NULL;
+    if (cf_units_create(units, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm: %s\n", err.message);
+        return -1;
+    }
+    if (cf_case_load(path, *units, c, &err) != CF_OK) {
+        /* The config module puts file:line first; add the name only if not. */
+        if (strstr(err.message, path))
+            fprintf(stderr, "crankfilm: %s\n", err.message);
+        else
+            fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
+        cf_units_free(*units);
+        *units = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+static int command_check(const cli_args *a)
+{
+    if (a->npositional != 1) {
+        fprintf(stderr, "crankfilm: check needs one case file\n%s", usage_check);
+        return CLI_EXIT_USAGE;
+    }
+    const char *path = a->positional[0];
+    cf_units *units;
+    cf_case *c;
+    if (load_case(path, &units, &c) != 0)
+        return CLI_EXIT_USAGE;
+
+    /* The model's own checks, in case the config module left any out. */
+    cf_error err;
+    cf_error_clear(&err);
+    cf_ideal *model = NULL;
+    cf_status st = cf_run_options_check(&c->run, &err);
+    if (st == CF_OK)
+        st = cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err);
+    int code = CLI_EXIT_OK;
+    if (st != CF_OK) {
+        fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
+        code = CLI_EXIT_USAGE;
+    } else if (!a->quiet) {
+        printf("%s: ok\n", path);
+        describe_case(stdout, c);
+    }
+    cf_ideal_free(model);
+    cf_case_free(c);
+    cf_units_free(units);
+    if (code == CLI_EXIT_OK && fflush(stdout) != 0)
+        code = CLI_EXIT_RUN_FAILED;
+    return code;
+}
+
+/* -------------------------------------------------------------------- run */
+
+typedef struct {
+    cf_atomic_file *csv;
+    cf_ideal_summary summary;
+    cf_error write_err;       /* why the CSV writer stopped the run */
+    int write_failed;
+    double theta0, revolutions;
+    cli_progress progress;
+} run_context;
+
+static int on_sample(const cf_ideal_sample *s, void *user)
+{
+    run_context *ctx = user;
+    if (ctx->summary.samples == 0)
+        ctx->theta0 = s->kin.theta;
+    ctx->revolutions = (s->kin.theta - ctx->theta0) / (2 * CF_PI);
+    cf_ideal_summary_add(&ctx->summary, s);
+    if (cf_timeseries_write_sample(ctx->csv, s, &ctx->write_err) != CF_OK) {
+        ctx->write_failed = 1;
+        return 1;
+    }
+    return 0;
+}
+
+static int on_step(double fraction, double t, void *user)
+{
+    run_context *ctx = user;
+    if (cli_stop_requested)
+        return 1;
+    cli_progress_update(&ctx->progress, fraction, t, ctx->revolutions);
+    return 0;
+}
+
+static void print_stats(const cf_run_stats *s)
+{
+    char b[32];
+    printf("integrator statistics (CVODE, BDF):\n"
+           "  steps              %ld\n"
+           "  rhs evaluations    %ld\n"
+           "  jacobian evals     %ld\n"
+           "  linear setups      %ld\n"
+           "  nonlinear iters    %ld\n"
+           "  nonlinear failures %ld\n"
+           "  error test fails   %ld\n"
+           "  root evaluations   %ld\n"
+           "  samples            %ld\n"
+           "  wall time          %s s\n",
+           s->steps, s->rhs_evals, s->jac_evals, s->lin_setups, s->nonlin_iters,
+           s->nonlin_conv_fails, s->err_test_fails, s->root_evals, s->samples,
+           cli_num(b, sizeof b, s->wall_seconds, 4));
+}
+
+static void print_summary(const char *dir, const cf_ideal_summary *m,
+                          const cf_run_end *end)
+{
+    char b1[32], b2[32], b3[32], b4[32];
+    printf("%s revolutions, %s s simulated\n",
+           cli_num(b1, sizeof b1, end->revolutions, 6),
+           cli_num(b2, sizeof b2, end->t, 6));
+    printf("  drive torque: peak |T| %s N.m at %s deg, mean %s N.m; mean power %s W\n",
+           cli_num(b1, sizeof b1, m->drive_torque_peak.value, 5),
+           cli_num(b2, sizeof b2, m->drive_torque_peak.theta_deg, 4),
+           cli_num(b3, sizeof b3, m->drive_torque_mean, 5),
+           cli_num(b4, sizeof b4, m->drive_power_mean, 5));
+    const cf_speed_stats *sp =
+        m->has_last_revolution ? &m->last_revolution_speed : &m->speed;
+    printf("  crank speed%s: mean %s rpm, fluctuation %s\n",
+           m->has_last_revolution ? " (last revolution)" : "",
+           cli_num(b1, sizeof b1, sp->mean * 60.0 / (2 * CF_PI), 6),
+           cli_num(b2, sizeof b2, sp->fluctuation, 4));
+    printf("  peak reactions: O %s N, A %s N, B %s N, guide %s N\n",
+           cli_num(b1, sizeof b1, m->reaction_o_peak.value, 5),
+           cli_num(b2, sizeof b2, m->reaction_a_peak.value, 5),
+           cli_num(b3, sizeof b3, m->reaction_b_peak.value, 5),
+           cli_num(b4, sizeof b4, m->guide_normal_peak.value, 5));
+    printf("  results in %s/\n", dir);
+}
+
+static int command_run(const cli_args *a)
+{
+    if (a->npositional != 1) {
+        fprintf(stderr, "crankfilm: run needs one case file\n%s", usage_run);
+        return CLI_EXIT_USAGE;
+    }
+    const char *path = a->positional[0];
+    char *dir_owned = NULL;
+    const char *dir = a->output_dir;
+    if (!dir) {
+        dir = dir_owned = default_output_dir(path);
+        if (!dir) {
+            fprintf(stderr, "crankfilm: out of memory\n");
+            return CLI_EXIT_USAGE;
+        }
+    }
+
+    int code = CLI_EXIT_USAGE;
+    cf_units *units = NULL;
+    cf_case *c = NULL;
+    cf_ideal *model = NULL;
+    run_context ctx;
+    memset(&ctx, 0, sizeof ctx);
+    cf_error err;
+    cf_error_clear(&err);
+
+    if (load_case(path, &units, &c) != 0)
+        goto done;
+    if (cf_output_make_directory(dir, &err) != CF_OK ||
+        cf_case_write_resolved(c, dir, "resolved.ini", &err) != CF_OK ||
+        cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
+        goto done;
+    }
+    if (cf_atomic_open(dir, "timeseries.csv", &ctx.csv, &err) != CF_OK ||
+        cf_timeseries_write_header(ctx.csv, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm: %s\n", err.message);
+        goto done;
+    }
+
+    cf_ideal_summary_init(&ctx.summary);
+    cf_error_clear(&ctx.write_err);
+    cli_progress_init(&ctx.progress, !a->quiet && isatty(STDERR_FILENO));
+    install_stop_handlers();
+
+    cf_run_stats stats;
+    cf_run_end end;
+    memset(&stats, 0, sizeof stats);
+    memset(&end, 0, sizeof end);
+    cf_status st = cf_ideal_run(model, &c->run, on_sample, &ctx, on_step, &ctx,
+                                &stats, &end, &err);
+    cli_progress_clear(&ctx.progress);
+    cf_ideal_summary_finish(&ctx.summary);
+
+    /* The writer's own error says more than "stopped by the callback". */
+    cf_status outcome = st;
+    const char *why = st == CF_OK ? "" : err.message;
+    if (ctx.write_failed) {
+        outcome = ctx.write_err.status;
+        why = ctx.write_err.message;
+    }
+
+    /* The rows computed so far are kept whatever happened. */
+    cf_error commit_err;
+    cf_error_clear(&commit_err);
+    cf_status cst = cf_atomic_commit(ctx.csv, &commit_err);
+    ctx.csv = NULL;
+    if (cst != CF_OK) {
+        fprintf(stderr, "crankfilm: %s\n", commit_err.message);
+        if (outcome == CF_OK || outcome == CF_INTERRUPTED) {
+            outcome = cst;
+            why = commit_err.message;
+        }
+    }
+
+    cf_summary_info info = {
+        .case_file = c->source_path ? c->source_path : path,
+        .title = c->title,
+        .status = outcome,
+        .message = why,
+        .end = &end,
+        .stats = &stats,
+    };
+    cf_error json_err;
+    cf_error_clear(&json_err);
+    cf_status jst = cf_ideal_summary_write_json(&ctx.summary, &info, dir,
+                                                "summary.json", &json_err);
+    if (jst != CF_OK)
+        fprintf(stderr, "crankfilm: %s\n", json_err.message);
+
+    char tb[32], rb[32];
+    if (outcome == CF_INTERRUPTED) {
+        fprintf(stderr, "crankfilm: %s: interrupted at t = %s s (%s revolutions); "
+                "results so far in %s/\n",
+                path, cli_num(tb, sizeof tb, end.t, 6),
+                cli_num(rb, sizeof rb, end.revolutions, 6), dir);
+    } else if (outcome != CF_OK) {
+        fprintf(stderr, "crankfilm: %s: run failed at t = %s s: %s (%s); "
+                "results so far in %s/\n",
+                path, cli_num(tb, sizeof tb, end.t, 6), why,
+                cf_status_name(outcome), dir);
+    } else if (!a->quiet && jst == CF_OK) {
+        print_summary(dir, &ctx.summary, &end);
+    }
+    if (a->verbose)
+        print_stats(&stats);
+
+    code = (outcome == CF_OK && jst == CF_OK) ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
+    if (fflush(stdout) != 0 && code == CLI_EXIT_OK)
+        code = CLI_EXIT_RUN_FAILED;
+
+done:
+    cf_atomic_discard(ctx.csv);
+    cf_ideal_free(model);
+    cf_case_free(c);
+    cf_units_free(units);
+    free(dir_owned);
+    return code;
+}
+
+/* ------------------------------------------------------------------- main */
+
+int main(int argc, char **argv)
+{
+    cli_args a;
+    if (parse_args(argc, argv, &a) != 0)
+        return CLI_EXIT_USAGE;
+
+    const char *cmd = a.command;
+    int is_run = cmd && !strcmp(cmd, "run");
+    int is_check = cmd && !strcmp(cmd, "check");
+    int is_plot = cmd && !strcmp(cmd, "plot");
+    if (cmd && !is_run && !is_check && !is_plot && strcmp(cmd, "help") != 0) {
+        fprintf(stderr, "crankfilm: unknown command '%s' (see crankfilm --help)\n", cmd);
+        return CLI_EXIT_USAGE;
+    }
+
+    if (a.help || (cmd && !strcmp(cmd, "help"))) {
+        /* `crankfilm help run` as well as `crankfilm run --help` */
+        const char *topic = cmd && !strcmp(cmd, "help") ? a.positional[0] : cmd;
+        const char *text = usage_main;
+        if (topic && !strcmp(topic, "run"))
+            text = usage_run;
+        else if (topic && !strcmp(topic, "check"))
+            text = usage_check;
+        else if (topic && !strcmp(topic, "plot"))
+            text = usage_plot;
+        fputs(text, stdout);
+        return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
+    }
+    if (a.version) {
+        printf("crankfilm %s\n", CRANKFILM_VERSION_STRING);
+        return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
+    }
+    if (!cmd) {
+        fputs(usage_main, stderr);
+        return CLI_EXIT_USAGE;
+    }
+    if (a.output_dir && !is_run) {
+        fprintf(stderr, "crankfilm: -o is an option of run only\n");
+        return CLI_EXIT_USAGE;
+    }
+    if (is_run)
+        return command_run(&a);
+    if (is_check)
+        return command_check(&a);
+    if (a.npositional != 1) {
+        fprintf(stderr, "crankfilm: plot needs one results directory\n%s", usage_plot);
+        return CLI_EXIT_USAGE;
+    }
+    return cli_plot(a.positional[0], a.quiet);
+}
