@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Installs what crankfilm needs to build, test and plot (Debian/Ubuntu).
+# Does nothing when everything is already installed, so `make` can call it
+# every time.  The package list lives here and nowhere else.
+#
+#   scripts/install-deps.sh           install what is missing
+#   scripts/install-deps.sh --check   only report; exit 1 if something is missing
+set -euo pipefail
+
+PACKAGES=(
+  build-essential   # C compiler, make
+  cmake
+  pkg-config
+  libsundials-dev   # CVODE: the stiff integrator
+  libinih-dev       # INI case files
+  libudunits2-dev   # values with units in case files
+  libcjson-dev      # summary.json
+  gnuplot-nox       # crankfilm plot
+  liblapacke-dev    # band Cholesky for the film solver
+  libopenblas-dev
+  jq                # the CLI tests read summary.json with it
+)
+
+missing=()
+for pkg in "${PACKAGES[@]}"; do
+  # dpkg-query is cheap and exact: "install ok installed" or nothing.
+  if [ "$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)" != "install ok installed" ]; then
+    missing+=("$pkg")
+  fi
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  exit 0
+fi
+if [ "${1:-}" = "--check" ]; then
+  echo "missing packages: ${missing[*]}" >&2
+  exit 1
+fi
+
+if ! command -v apt-get >/dev/null 2>&1; then
+  echo "install-deps: no apt-get here; please install the equivalents of: ${missing[*]}" >&2
+  exit 1
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+  as_root=(sudo)
+else
+  echo "install-deps: not root and no sudo; as root, run:" >&2
+  echo "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive \
+  apt-get install -y --no-install-recommends "${missing[@]}"
