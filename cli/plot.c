@@ -113,6 +113,7 @@ static const char crank_speed_gp[] =
     "set autoscale x\n"
     "set xtics autofreq\n"
     "set xlabel 't [s]'\n"
+    "set key bottom right\n"
     "set ylabel 'crank speed [rpm]'\n"
     "# A constant speed would give gnuplot an empty range: widen it.\n"
     "stats data using (column('omega [rad/s]') * 30 / pi) nooutput name 'W'\n"
