@@ -1,0 +1,12 @@
+# Benchmarks: see bench/README.md; bench/run.sh builds (Release) and runs them.
+add_executable(bench_ideal bench_ideal.c)
+target_compile_options(bench_ideal PRIVATE ${CRANKFILM_WARNINGS})
+target_compile_definitions(bench_ideal PRIVATE
+  CRANKFILM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_ideal PRIVATE crankfilm)
+
+# A two-revolution smoke run keeps the benchmark building and working.
+if(BUILD_TESTING)
+  add_test(NAME bench_ideal_smoke COMMAND bench_ideal --revolutions 2 --repeats 1)
+  set_tests_properties(bench_ideal_smoke PROPERTIES TIMEOUT 120)
+endif()
