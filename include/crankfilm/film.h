@@ -1,0 +1,141 @@
+/*
+ * crankfilm — the lubricant film of the rod–slider pin joint (MODEL.md §4).
+ *
+ * A film model is a type table (GSL style): cf_film_short, cf_film_long and
+ * cf_film_fvm share one interface, so the mechanism never knows which one it
+ * calls and a new model is one new file.  A cf_film is one bearing's film:
+ * created for a bearing and options, solved for a kinematic state, freed.
+ *
+ * Frame: the bearing (bore) frame, fixed to the slider, which does not turn.
+ * Circumferential angle alpha from +x, axial z in [-L/2, L/2].  The pin
+ * centre sits at eccentricity e from the bore centre:
+ *     h(alpha, t) = c - e_x cos(alpha) - e_y sin(alpha).
+ * Pressures are gauge (ambient 0).  The force and torque are those the film
+ * exerts ON THE PIN; the slider feels their opposites.
+ *
+ * Memory: the mass-conserving model carries the film-fraction field from
+ * the last accepted state.  cf_film_solve() never changes that memory; a
+ * caller that accepts a solution (an accepted time step) calls
+ * cf_film_accept(), so the many trial solves an implicit integrator makes
+ * leave no trace.
+ */
+#ifndef CRANKFILM_FILM_H
+#define CRANKFILM_FILM_H
+
+#include <stddef.h>
+#include "crankfilm/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+    double radius;        /* R, journal (pin) radius [m] */
+    double length;        /* L, bearing length [m] */
+    double clearance;     /* c, radial clearance [m] */
+    double viscosity;     /* mu, dynamic viscosity [Pa s] */
+} cf_bearing;
+
+cf_status cf_bearing_check(const cf_bearing *bearing, cf_error *err);
+
+typedef enum {
+    CF_CAVITATION_GUMBEL,    /* half-Sommerfeld: negative pressures dropped */
+    CF_CAVITATION_REYNOLDS,  /* Swift–Stieber: p >= 0, complementarity */
+    CF_CAVITATION_JFO        /* Elrod–Adams mass-conserving, film fraction state */
+} cf_cavitation;
+
+const char *cf_cavitation_name(cf_cavitation cavitation);
+
+/* An oil supply hole or groove, fixed in the bearing (slider) frame: a
+ * region of the bearing surface held at the supply pressure. */
+typedef struct {
+    int enabled;
+    double angle;          /* centre, alpha [rad] */
+    double angular_width;  /* full angular extent [rad] */
+    double axial_width;    /* full axial extent [m]; >= L: a full groove */
+    double pressure;       /* supply gauge pressure [Pa], >= 0 */
+} cf_supply;
+
+typedef struct {
+    cf_cavitation cavitation;  /* short and long models: Gümbel only */
+    size_t n_alpha, n_z;       /* fvm grid over the whole bearing */
+    cf_supply supply;          /* fvm only */
+    double tolerance;          /* iterative cavitation solvers, relative */
+    long max_iterations;
+    int store_fields;          /* short, long: tabulate p on the n_alpha x n_z
+                                  grid after every solve (fvm always has it) */
+} cf_film_options;
+
+/* Gümbel, no supply, 72 x 24 grid, tolerance 1e-10, 200 iterations. */
+void cf_film_options_default(cf_film_options *options);
+
+/* The kinematic state of the pin in its bore. */
+typedef struct {
+    double e[2];             /* eccentricity, pin centre minus bore centre [m] */
+    double e_dot[2];         /* its rate [m/s] */
+    double journal_speed;    /* omega_j, pin relative to bearing [rad/s] */
+    double dt;               /* JFO: time since the accepted state [s] (0: steady) */
+} cf_film_input;
+
+typedef struct {
+    double force[2];         /* film force on the pin [N] */
+    double torque;           /* film friction torque on the pin [N m] */
+    double h_min;            /* [m] */
+    double h_min_angle;      /* alpha where h is least [rad] */
+    double p_max;            /* [Pa] */
+    double p_max_angle;      /* alpha of p_max [rad] */
+    double p_max_z;          /* z of p_max [m] */
+    double side_leakage;     /* volume flow out of both ends [m^3/s] */
+    int converged;           /* the cavitation iteration met its tolerance */
+    long iterations;         /* of the cavitation iteration (0 if direct) */
+} cf_film_result;
+
+/* The type table every film model fills. */
+typedef struct {
+    const char *name;
+    cf_status (*alloc)(const cf_bearing *bearing, const cf_film_options *options,
+                       void **state, cf_error *err);
+    cf_status (*solve)(void *state, const cf_bearing *bearing,
+                       const cf_film_input *input, cf_film_result *result,
+                       cf_error *err);
+    /* Commits the last solve as the new accepted state; NULL if stateless. */
+    cf_status (*accept)(void *state);
+    /* The last solve's fields on the grid (alpha fastest), at cell centres
+     * alpha_i = (i + 1/2) 2 pi / n_alpha, z_j = -L/2 + (j + 1/2) L / n_z;
+     * NULL if the model keeps none.  fraction may be NULL (no film-fraction
+     * field: full film wherever p > 0). */
+    cf_status (*fields)(const void *state, const double **pressure,
+                        const double **fraction, size_t *n_alpha, size_t *n_z);
+    void (*free)(void *state);
+} cf_film_type;
+
+extern const cf_film_type *const cf_film_short;   /* Ocvirk, L/D -> 0 */
+extern const cf_film_type *const cf_film_long;    /* Sommerfeld, L/D -> inf */
+
+/* Finds a model by name ("short", "long"); NULL if none. */
+const cf_film_type *cf_film_type_by_name(const char *name);
+
+typedef struct cf_film cf_film;
+
+cf_status cf_film_create(const cf_film_type *type, const cf_bearing *bearing,
+                         const cf_film_options *options, cf_film **film,
+                         cf_error *err);
+void cf_film_free(cf_film *film);
+const char *cf_film_name(const cf_film *film);
+const cf_bearing *cf_film_bearing(const cf_film *film);
+
+/* Checks the input (finite, eccentricity ratio < 1, dt >= 0) and solves.
+ * Never returns a NaN force: a failed solve is an error code. */
+cf_status cf_film_solve(cf_film *film, const cf_film_input *input,
+                        cf_film_result *result, cf_error *err);
+cf_status cf_film_accept(cf_film *film);
+cf_status cf_film_fields(const cf_film *film, const double **pressure,
+                         const double **fraction, size_t *n_alpha, size_t *n_z);
+
+/* Number of solves since creation (statistics). */
+long cf_film_solve_count(const cf_film *film);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

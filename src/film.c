@@ -1,0 +1,149 @@
+/*
+ * The film object: input checks and bookkeeping common to every film model
+ * (film.h).  The models themselves are type tables in film_*.c.
+ */
+#include "crankfilm/film.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct cf_film {
+    const cf_film_type *type;
+    cf_bearing bearing;
+    cf_film_options options;
+    void *state;
+    long solves;
+};
+
+cf_status cf_bearing_check(const cf_bearing *b, cf_error *err)
+{
+    if (!(isfinite(b->radius) && b->radius > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "bearing radius = %.17g m: expected "
+                            "a positive radius", b->radius);
+    if (!(isfinite(b->length) && b->length > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "bearing length = %.17g m: expected "
+                            "a positive length", b->length);
+    if (!(isfinite(b->clearance) && b->clearance > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "clearance = %.17g m: expected a "
+                            "positive radial clearance", b->clearance);
+    if (!(b->clearance < b->radius))
+        return cf_error_set(err, CF_ERR_INVALID, "clearance = %.17g m: expected a "
+                            "clearance smaller than the radius %.17g m", b->clearance,
+                            b->radius);
+    if (!(isfinite(b->viscosity) && b->viscosity > 0))
+        return cf_error_set(err, CF_ERR_INVALID, "viscosity = %.17g Pa s: expected a "
+                            "positive viscosity", b->viscosity);
+    return CF_OK;
+}
+
+const char *cf_cavitation_name(cf_cavitation cavitation)
+{
+    switch (cavitation) {
+    case CF_CAVITATION_GUMBEL: return "gumbel";
+    case CF_CAVITATION_REYNOLDS: return "reynolds";
+    case CF_CAVITATION_JFO: return "jfo";
+    }
+    return "unknown";
+}
+
+void cf_film_options_default(cf_film_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->cavitation = CF_CAVITATION_GUMBEL;
+    o->n_alpha = 72;
+    o->n_z = 24;
+    o->tolerance = 1e-10;
+    o->max_iterations = 200;
+}
+
+const cf_film_type *cf_film_type_by_name(const char *name)
+{
+    const cf_film_type *const all[] = {cf_film_short, cf_film_long};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i)
+        if (all[i] && strcmp(all[i]->name, name) == 0)
+            return all[i];
+    return NULL;
+}
+
+cf_status cf_film_create(const cf_film_type *type, const cf_bearing *bearing,
+                         const cf_film_options *options, cf_film **film, cf_error *err)
+{
+    *film = NULL;
+    if (!type)
+        return cf_error_set(err, CF_ERR_INVALID, "no film model given");
+    cf_status status = cf_bearing_check(bearing, err);
+    if (status != CF_OK)
+        return status;
+    cf_film *f = calloc(1, sizeof *f);
+    if (!f)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory creating the film");
+    f->type = type;
+    f->bearing = *bearing;
+    f->options = *options;
+    status = type->alloc(bearing, options, &f->state, err);
+    if (status != CF_OK) {
+        free(f);
+        return status;
+    }
+    *film = f;
+    return CF_OK;
+}
+
+void cf_film_free(cf_film *film)
+{
+    if (!film)
+        return;
+    if (film->type->free)
+        film->type->free(film->state);
+    free(film);
+}
+
+const char *cf_film_name(const cf_film *film) { return film->type->name; }
+const cf_bearing *cf_film_bearing(const cf_film *film) { return &film->bearing; }
+long cf_film_solve_count(const cf_film *film) { return film->solves; }
+
+cf_status cf_film_solve(cf_film *film, const cf_film_input *in, cf_film_result *result,
+                        cf_error *err)
+{
+    const double c = film->bearing.clearance;
+    if (!(isfinite(in->e[0]) && isfinite(in->e[1]) && isfinite(in->e_dot[0]) &&
+          isfinite(in->e_dot[1]) && isfinite(in->journal_speed) && isfinite(in->dt)))
+        return cf_error_set(err, CF_ERR_NONFINITE,
+                            "film input not finite: e = (%g, %g) m, e_dot = (%g, %g) "
+                            "m/s, journal speed %g rad/s, dt %g s",
+                            in->e[0], in->e[1], in->e_dot[0], in->e_dot[1],
+                            in->journal_speed, in->dt);
+    double ratio = hypot(in->e[0], in->e[1]) / c;
+    if (!(ratio < 1.0))
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "eccentricity ratio %.9g: the pin touches its bore "
+                            "(a film needs a ratio below 1)", ratio);
+    if (!(in->dt >= 0.0))
+        return cf_error_set(err, CF_ERR_INVALID, "film time step %g s: expected >= 0",
+                            in->dt);
+    memset(result, 0, sizeof *result);
+    cf_status status = film->type->solve(film->state, &film->bearing, in, result, err);
+    if (status != CF_OK)
+        return status;
+    ++film->solves;
+    if (!(isfinite(result->force[0]) && isfinite(result->force[1]) &&
+          isfinite(result->torque)))
+        return cf_error_set(err, CF_ERR_NONFINITE,
+                            "the %s film gave a non-finite force at eccentricity "
+                            "ratio %.9g", film->type->name, ratio);
+    return CF_OK;
+}
+
+cf_status cf_film_accept(cf_film *film)
+{
+    return film->type->accept ? film->type->accept(film->state) : CF_OK;
+}
+
+cf_status cf_film_fields(const cf_film *film, const double **pressure,
+                         const double **fraction, size_t *n_alpha, size_t *n_z)
+{
+    if (!film->type->fields)
+        return CF_ERR_INVALID;
+    return film->type->fields(film->state, pressure, fraction, n_alpha, n_z);
+}

@@ -1,0 +1,45 @@
+/*
+ * What the closed-form film models (film_short.c, film_long.c) share
+ * (private): Booker-type integrals, the line-of-centres frame, and the
+ * loads that follow from the force alone.
+ *
+ *     J_mn(a, b) = integral from a to b of sin^m(x) cos^n(x) / (1 - eps cos x)^3 dx
+ *
+ * for the six (m, n) the short and long bearing need.  The line-of-centres
+ * angle x runs from the thinnest film (x = 0).
+ */
+#ifndef CRANKFILM_FILM_CLOSED_H
+#define CRANKFILM_FILM_CLOSED_H
+
+typedef struct {
+    double j00, j10, j01, j20, j11, j02;
+} cf_booker3;
+
+/* 0 <= eps < 1, any a, b (b - a of at most a few periods). */
+void cf_booker3_eval(double eps, double a, double b, cf_booker3 *out);
+
+#include "crankfilm/film.h"
+
+/* The state in the frame aligned with the line of centres (MODEL.md §8):
+ * x = alpha - psi, h = c (1 - eps cos x), and the Reynolds right-hand side
+ *     6 mu c (rotation sin x - squeeze cos x),
+ *     rotation = eps (omega_j - 2 psi_dot),  squeeze = 2 eps_dot   [1/s].
+ * At e = 0 the frame is aligned with e_dot (psi_dot then drops out). */
+typedef struct {
+    double eps, psi;
+    double rotation, squeeze;
+} cf_line_of_centres;
+
+void cf_line_of_centres_eval(const cf_bearing *bearing, const cf_film_input *input,
+                             cf_line_of_centres *loc);
+
+/* Fills force (from its line-of-centres components), torque, h_min and its
+ * angle.  The torque uses the identity, exact wherever p vanishes at the
+ * edges of its region (Gümbel, Reynolds) and the Couette term acts on the
+ * whole film:
+ *     M = -2 pi mu omega_j R^3 L / (c sqrt(1 - eps^2)) - e F_t / 2. */
+void cf_closed_finish(const cf_bearing *bearing, const cf_film_input *input,
+                      const cf_line_of_centres *loc, double radial, double tangential,
+                      cf_film_result *result);
+
+#endif

@@ -1,0 +1,184 @@
+/*
+ * Short-bearing film (Ocvirk / DuBois, L/D -> 0), dynamic, with Gümbel
+ * conditions (MODEL.md §4).
+ *
+ * Dropping the circumferential pressure flow, the Reynolds equation in the
+ * line-of-centres frame (film_closed.h) integrates twice in z:
+ *
+ *     p(x, z) = 3 mu c (rotation sin x - squeeze cos x) (z^2 - L^2/4) / h^3.
+ *
+ * p > 0 where rotation sin x - squeeze cos x < 0, i.e. on the half circle
+ * x in (beta - pi, beta), beta = atan2(squeeze, rotation): Gümbel's
+ * truncation is exact there, with the boundary placed where the combined
+ * rotation and squeeze action changes sign (not at the fixed pi-film of
+ * the literature's formulas, which is right for rotation alone).  The loads
+ * over that arc are Booker integrals:
+ *
+ *     F_r = mu R L^3 / (2 c^2) (rotation J11 - squeeze J02)
+ *     F_t = mu R L^3 / (2 c^2) (rotation J20 - squeeze J11)
+ *
+ * and the side leakage is R c L sqrt(rotation^2 + squeeze^2).
+ */
+#include "crankfilm/film.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "crankfilm/mechanism.h"   /* CF_PI */
+#include "film_closed.h"
+
+typedef struct {
+    cf_film_options options;
+    double *pressure;            /* n_alpha x n_z when options.store_fields */
+} short_state;
+
+static cf_status short_alloc(const cf_bearing *b, const cf_film_options *o, void **state,
+                             cf_error *err)
+{
+    if (o->cavitation != CF_CAVITATION_GUMBEL)
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "the short-bearing model has Gümbel cavitation only, not %s",
+                            cf_cavitation_name(o->cavitation));
+    if (o->supply.enabled)
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "the short-bearing model cannot represent an oil supply "
+                            "feature: use the fvm model");
+    if (o->store_fields && (o->n_alpha < 4 || o->n_z < 1))
+        return cf_error_set(err, CF_ERR_INVALID, "pressure field grid %zu x %zu: "
+                            "expected at least 4 x 1", o->n_alpha, o->n_z);
+    short_state *s = calloc(1, sizeof *s);
+    if (!s)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the short-bearing film");
+    s->options = *o;
+    if (o->store_fields) {
+        s->pressure = calloc(o->n_alpha * o->n_z, sizeof *s->pressure);
+        if (!s->pressure) {
+            free(s);
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the pressure field");
+        }
+    }
+    *state = s;
+    return CF_OK;
+}
+
+static void short_free(void *state)
+{
+    short_state *s = state;
+    if (s)
+        free(s->pressure);
+    free(s);
+}
+
+/* Mid-plane pressure over (3 mu L^2 / 4 c^2): (squeeze cos x - rotation sin x)/w^3. */
+static double midplane_shape(const cf_line_of_centres *loc, double x)
+{
+    double w = 1.0 - loc->eps * cos(x);
+    return (loc->squeeze * cos(x) - loc->rotation * sin(x)) / (w * w * w);
+}
+
+/* Largest mid-plane pressure on the arc (a, b): sample, then golden-section
+ * search around the best sample (the shape has one maximum on the arc). */
+static double arc_maximum(const cf_line_of_centres *loc, double a, double b, double *where)
+{
+    enum { SAMPLES = 64 };
+    double best = a, best_value = -INFINITY, step = (b - a) / SAMPLES;
+    for (int i = 0; i <= SAMPLES; ++i) {
+        double x = a + i * step, v = midplane_shape(loc, x);
+        if (v > best_value) {
+            best_value = v;
+            best = x;
+        }
+    }
+    double lo = fmax(a, best - step), hi = fmin(b, best + step);
+    const double golden = 0.5 * (sqrt(5.0) - 1.0);
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = midplane_shape(loc, x1), f2 = midplane_shape(loc, x2);
+    for (int iter = 0; iter < 200 && hi - lo > 1e-13; ++iter) {
+        if (f1 < f2) {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + golden * (hi - lo);
+            f2 = midplane_shape(loc, x2);
+        } else {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - golden * (hi - lo);
+            f1 = midplane_shape(loc, x1);
+        }
+    }
+    *where = 0.5 * (lo + hi);
+    double v = midplane_shape(loc, *where);
+    return v > best_value ? v : best_value;
+}
+
+static cf_status short_solve(void *state, const cf_bearing *b, const cf_film_input *in,
+                             cf_film_result *res, cf_error *err)
+{
+    short_state *s = state;
+    const double R = b->radius, L = b->length, c = b->clearance, mu = b->viscosity;
+    cf_line_of_centres loc;
+    cf_line_of_centres_eval(b, in, &loc);
+    double drive = hypot(loc.rotation, loc.squeeze);
+    double radial = 0.0, tangential = 0.0;
+    double beta = atan2(loc.squeeze, loc.rotation);
+    if (drive > 0.0) {
+        cf_booker3 j;
+        cf_booker3_eval(loc.eps, beta - CF_PI, beta, &j);
+        double scale = mu * R * L * L * L / (2.0 * c * c);
+        radial = scale * (loc.rotation * j.j11 - loc.squeeze * j.j02);
+        tangential = scale * (loc.rotation * j.j20 - loc.squeeze * j.j11);
+    }
+    cf_closed_finish(b, in, &loc, radial, tangential, res);
+    res->side_leakage = R * c * L * drive;
+    res->p_max_z = 0.0;
+    if (drive > 0.0) {
+        double x;
+        double shape = arc_maximum(&loc, beta - CF_PI, beta, &x);
+        res->p_max = 3.0 * mu * L * L / (4.0 * c * c) * shape;
+        res->p_max_angle = remainder(x + loc.psi, 2.0 * CF_PI);
+    } else {
+        res->p_max = 0.0;
+        res->p_max_angle = loc.psi;
+    }
+    if (s->pressure) {
+        size_t na = s->options.n_alpha, nz = s->options.n_z;
+        for (size_t j = 0; j < nz; ++j) {
+            double z = -0.5 * L + (j + 0.5) * L / nz;
+            double axial = 3.0 * mu * (0.25 * L * L - z * z) / (c * c);
+            for (size_t i = 0; i < na; ++i) {
+                double alpha = (i + 0.5) * 2.0 * CF_PI / na;
+                double p = axial * midplane_shape(&loc, alpha - loc.psi);
+                s->pressure[j * na + i] = p > 0.0 ? p : 0.0;
+            }
+        }
+    }
+    (void)err;
+    return CF_OK;
+}
+
+static cf_status short_fields(const void *state, const double **pressure,
+                              const double **fraction, size_t *n_alpha, size_t *n_z)
+{
+    const short_state *s = state;
+    if (!s->pressure)
+        return CF_ERR_INVALID;
+    *pressure = s->pressure;
+    if (fraction)
+        *fraction = NULL;
+    *n_alpha = s->options.n_alpha;
+    *n_z = s->options.n_z;
+    return CF_OK;
+}
+
+static const cf_film_type short_type = {
+    .name = "short",
+    .alloc = short_alloc,
+    .solve = short_solve,
+    .accept = NULL,
+    .fields = short_fields,
+    .free = short_free,
+};
+
+const cf_film_type *const cf_film_short = &short_type;
