@@ -173,8 +173,12 @@ static cf_status cf_units_get_converter(const cf_units *units, const char *unit_
                             si_unit);
     }
     if (!ut_are_convertible(given, expected)) {
-        status = cf_error_set(err, CF_ERR_UNITS, "unit '%s' is not a unit of %s: expected %s %s (%s)",
-                              unit_text, q.noun, q.article, q.noun, si_unit);
+        if (strcmp(si_unit, "1") == 0)
+            status = cf_error_set(err, CF_ERR_UNITS, "unit '%s' has a dimension: expected a plain number",
+                                  unit_text);
+        else
+            status = cf_error_set(err, CF_ERR_UNITS, "unit '%s' is not a unit of %s: expected %s %s (%s)",
+                                  unit_text, q.noun, q.article, q.noun, si_unit);
         goto done;
     }
     ratio = ut_divide(given, expected);
@@ -188,12 +192,14 @@ static cf_status cf_units_get_converter(const cf_units *units, const char *unit_
         goto done;
     }
     if (strstr(ratio_text, "rad")) {
+        const char *hint = strcmp(si_unit, "rad") == 0 ? "write the angle in rad, deg or rev"
+                           : strcmp(si_unit, "rad/s") == 0
+                               ? "write the speed in rad/s, rpm, rev/s or deg/s (Hz and 1/s are refused: "
+                                 "they do not say what turns)"
+                               : "write the angle in the unit as the SI unit has it, with rad, deg or rev";
         if (strstr(si_unit, "rad"))
-            status = cf_error_set(err, CF_ERR_UNITS,
-                                  "unit '%s' does not measure the angle that %s %s (%s) needs: "
-                                  "write angles in rad, deg or rev and angular speeds in rad/s, rpm, "
-                                  "rev/s or deg/s (Hz and 1/s are refused: they do not say what turns)",
-                                  unit_text, q.article, q.noun, si_unit);
+            status = cf_error_set(err, CF_ERR_UNITS, "unit '%s' lacks the angle that %s %s (%s) has: %s",
+                                  unit_text, q.article, q.noun, si_unit, hint);
         else
             status = cf_error_set(err, CF_ERR_UNITS,
                                   "unit '%s' contains an angle, which %s %s (%s) has not", unit_text,
