@@ -20,8 +20,8 @@
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
-#include <float.h>
 #include <ini.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -521,7 +521,8 @@ static void cf_parse_value(cf_parser *p, cf_key_id key, const char *value)
     }
     if (spec->kind == CF_KIND_INTEGER) {
         /* Beyond 2^53 doubles skip whole numbers; no count needs that. */
-        if (e->number != floor(e->number) || e->number < 0.0 || e->number > 9007199254740992.0) {
+        if (e->number != floor(e->number) || e->number < 0.0 || e->number > 9007199254740992.0 ||
+            e->number > (double)LONG_MAX) {
             cf_key_error(&local, p->path, e, key, CF_ERR_CONFIG, "expected a %s", spec->what);
             cf_parser_fail(p, e->line, local.status, "%s", local.message);
         }
@@ -619,20 +620,31 @@ static int cf_load_uses_int(int type, cf_key_id key) { return cf_load_uses((cf_l
 
 static cf_status cf_resolve_mechanism(cf_resolver *r)
 {
-    static const cf_key_id required[] = {K_CRANK_LENGTH, K_ROD_LENGTH, K_CRANK_MASS, K_CRANK_CG,
-                                         K_CRANK_INERTIA, K_ROD_MASS, K_ROD_CG, K_ROD_INERTIA,
-                                         K_SLIDER_MASS};
+    static const cf_key_id required[] = {K_CRANK_MASS, K_CRANK_CG, K_CRANK_INERTIA, K_ROD_MASS,
+                                         K_ROD_CG, K_ROD_INERTIA, K_SLIDER_MASS};
     cf_mechanism *m = &r->c->mechanism;
     cf_error local;
     cf_status status;
     size_t i;
 
-    for (i = 0; i < sizeof required / sizeof required[0]; ++i)
-        if ((status = cf_require(r, required[i], "")) != CF_OK)
-            return status;
+    if ((status = cf_require(r, K_CRANK_LENGTH, "")) != CF_OK ||
+        (status = cf_require(r, K_ROD_LENGTH, "")) != CF_OK)
+        return status;
     m->crank_length = cf_num(r, K_CRANK_LENGTH);
     m->rod_length = cf_num(r, K_ROD_LENGTH);
     m->offset = cf_has(r, K_OFFSET) ? cf_num(r, K_OFFSET) : 0.0;
+    /* MODEL.md §2: phi = asin((d - r sin theta)/l) exists at every theta
+     * only if r + |d| < l.  Checked before the other sections' keys are
+     * required, so that an error in [mechanism] is reported first. */
+    if (!(m->crank_length + fabs(m->offset) < m->rod_length))
+        return cf_key_error(r->err, r->p->path, &r->p->entries[K_ROD_LENGTH], K_ROD_LENGTH, CF_ERR_GEOMETRY,
+                            "expected a rod longer than crank_length + |offset| = %.9g m, or the mechanism "
+                            "cannot turn through a whole revolution",
+                            m->crank_length + fabs(m->offset));
+
+    for (i = 0; i < sizeof required / sizeof required[0]; ++i)
+        if ((status = cf_require(r, required[i], "")) != CF_OK)
+            return status;
     m->crank_mass = cf_num(r, K_CRANK_MASS);
     m->crank_cg = cf_num(r, K_CRANK_CG);
     m->crank_inertia = cf_num(r, K_CRANK_INERTIA);
@@ -644,14 +656,6 @@ static cf_status cf_resolve_mechanism(cf_resolver *r)
     m->slider_mass = cf_num(r, K_SLIDER_MASS);
     m->gravity[0] = cf_has(r, K_GRAVITY_X) ? cf_num(r, K_GRAVITY_X) : 0.0;
     m->gravity[1] = cf_has(r, K_GRAVITY_Y) ? cf_num(r, K_GRAVITY_Y) : -9.81;
-
-    /* MODEL.md §2: phi = asin((d - r sin theta)/l) exists at every theta
-     * only if r + |d| < l. */
-    if (!(m->crank_length + fabs(m->offset) < m->rod_length))
-        return cf_key_error(r->err, r->p->path, &r->p->entries[K_ROD_LENGTH], K_ROD_LENGTH, CF_ERR_GEOMETRY,
-                            "expected a rod longer than crank_length + |offset| = %.9g m, or the mechanism "
-                            "cannot turn through a whole revolution",
-                            m->crank_length + fabs(m->offset));
 
     /* Eksergian's I(theta) must stay positive (MODEL.md §2); the rod and
      * slider terms vanish together at some angles, so the crank must carry

@@ -217,7 +217,10 @@ static void error_out_of_range(void)
                  CF_ERR_CONFIG, 9, "[rod] mass = '-0.21 kg'", "expected a positive mass in kg");
     EXPECT_ERROR("[crank]\ninertia = -1e-4 kg.m2\n", CF_ERR_CONFIG, 2, "[crank] inertia = '-1e-4 kg.m2'",
                  "non-negative moment of inertia in kg.m2");
-    /* The mechanism must assemble: reported at rod_length. */
+    /* The mechanism must assemble: reported at rod_length, before the
+     * missing sections that follow. */
+    EXPECT_ERROR("[mechanism]\ncrank_length = 50 mm\nrod_length = 40 mm\n", CF_ERR_GEOMETRY, 3,
+                 "[mechanism] rod_length = '40 mm'", "crank_length + |offset| = 0.05 m");
     EXPECT_ERROR("[mechanism]\ncrank_length = 50 mm\nrod_length = 60 mm\noffset = 20 mm\n"
                  "[crank]\nmass = 0.3 kg\ncg = 25 mm\ninertia = 1e-4 kg.m2\n"
                  "[rod]\nmass = 0.21 kg\ncg = 60 mm\ninertia = 2.5e-4 kg.m2\n"
