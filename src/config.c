@@ -366,10 +366,10 @@ static char *cf_strip_line(char *line)
     char *s = line, *end, *c;
     while (isspace((unsigned char)*s))
         ++s;
-    if (*s == ';' || *s == '#') {
+    if (*s == ';' || *s == '#')
         *s = '\0';
+    if (!*s)
         return s;
-    }
     for (c = s + 1; *c; ++c)
         if ((*c == ';' || *c == '#') && isspace((unsigned char)c[-1])) {
             *c = '\0';
