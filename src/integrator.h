@@ -1,0 +1,80 @@
+/*
+ * CVODES wrapper and output-grid placement shared by the run drivers
+ * (private; ideal_run.c, joint_run.c).
+ *
+ * One cf_integrator is one CVODES instance of fixed size: BDF, Newton with
+ * a dense direct solver and difference-quotient Jacobian, scalar
+ * tolerances, quadratures in the error test, optional root functions.  A
+ * driver that changes its number of states (the hybrid model) keeps one
+ * integrator per size and re-initializes it at each switch.
+ */
+#ifndef CRANKFILM_INTEGRATOR_H
+#define CRANKFILM_INTEGRATOR_H
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+
+#include "crankfilm/ideal.h"
+#include "crankfilm/status.h"
+
+typedef struct {
+    void *cvode;
+    SUNContext context;
+    N_Vector y, quad;
+    SUNMatrix matrix;
+    SUNLinearSolver solver;
+    int n, n_quad, n_roots;
+    char message[512];      /* CVODE's last error message */
+} cf_integrator;
+
+typedef struct {
+    int n, n_quad, n_roots;
+    CVRhsFn rhs;
+    CVQuadRhsFn quad_rhs;
+    CVRootFn roots;          /* NULL when n_roots == 0 */
+    const int *root_directions;
+    void *user;
+    double rtol, atol, max_step;
+} cf_integrator_setup;
+
+/* Creates and initializes at (t0, y0, quadratures q0). */
+cf_status cf_integrator_init(cf_integrator *in, const cf_integrator_setup *setup,
+                             double t0, const double *y0, const double *q0,
+                             cf_error *err);
+/* Restarts at (t0, y0, q0): after a jump in the state. */
+cf_status cf_integrator_reinit(cf_integrator *in, double t0, const double *y0,
+                               const double *q0, cf_error *err);
+void cf_integrator_free(cf_integrator *in);
+
+cf_status cf_integrator_stop_time(cf_integrator *in, double t_stop, cf_error *err);
+
+/* CVODE failure flag in words, with CVODE's own last message. */
+cf_status cf_integrator_failure(const cf_integrator *in, int flag, const char *what,
+                                double t, cf_error *err);
+
+/* y and the quadratures at t inside the last step (either may be NULL). */
+cf_status cf_integrator_interpolate(cf_integrator *in, double t, double *y, double *q,
+                                    cf_error *err);
+
+/* Adds this instance's counters to stats. */
+void cf_integrator_add_stats(const cf_integrator *in, cf_run_stats *stats);
+
+double cf_wall_clock(void);
+
+/* Output grid: time points k * step, or crank angles theta0 + k * step.
+ * The crank angle is state component 0 of the integrator. */
+typedef struct {
+    cf_grid_type type;
+    double step, theta0;
+    long next;              /* index of the next point due */
+} cf_output_grid;
+
+/* The next grid point inside the last step (t_prev, t_cur]; with `final`,
+ * points within 1e-9 steps of the end are left to the end sample.  Returns
+ * 1 and its time (and exact angle for an angle grid) if one is due, 0 if
+ * none, -1 on failure.  The caller emits it and increments grid->next. */
+int cf_output_grid_due(cf_output_grid *grid, cf_integrator *in, double t_prev,
+                       double theta_prev, double t_cur, double theta_cur, int final,
+                       double *t_k, double *theta_k);
+
+#endif
