@@ -102,6 +102,7 @@ void cf_film_free(cf_film *film)
 const char *cf_film_name(const cf_film *film) { return film->type->name; }
 const cf_bearing *cf_film_bearing(const cf_film *film) { return &film->bearing; }
 long cf_film_solve_count(const cf_film *film) { return film->solves; }
+int cf_film_has_memory(const cf_film *film) { return film->type->accept != NULL; }
 
 cf_status cf_film_solve(cf_film *film, const cf_film_input *in, cf_film_result *result,
                         cf_error *err)

@@ -22,6 +22,9 @@ struct cf_ideal {
     /* Speed table: integral of omega from the table's first row to each
      * row, so theta(t) is one lookup (cf_ideal_prescribed). */
     double *speed_integral;
+    /* A pin resting at a fixed eccentricity: offset of the pin's guide line
+     * (d + e_y) and the bore centre's shift from the pin (e_x). */
+    double pin_offset, slider_shift;
 };
 
 /* ---------------------------------------------------------------- model */
@@ -42,6 +45,7 @@ cf_status cf_ideal_create(const cf_mechanism *mechanism, const cf_drive *drive,
     if (!m)
         return cf_error_set(err, CF_ERR_NOMEM, "out of memory creating the ideal model");
     m->mechanism = *mechanism;
+    m->pin_offset = mechanism->offset;
     m->drive = *drive;
     m->load = *load;
     if (drive->type == CF_DRIVE_SPEED_TABLE) {
@@ -75,6 +79,23 @@ const cf_mechanism *cf_ideal_mechanism(const cf_ideal *model) { return &model->m
 const cf_drive *cf_ideal_drive(const cf_ideal *model) { return &model->drive; }
 const cf_load *cf_ideal_load(const cf_ideal *model) { return &model->load; }
 
+cf_status cf_ideal_set_pin_eccentricity(cf_ideal *model, const double e[2], cf_error *err)
+{
+    const cf_mechanism *m = &model->mechanism;
+    double offset = m->offset + e[1];
+    if (!(isfinite(e[0]) && isfinite(e[1])))
+        return cf_error_set(err, CF_ERR_NONFINITE, "pin eccentricity (%g, %g) m is not "
+                            "finite", e[0], e[1]);
+    if (!(m->crank_length + fabs(offset) < m->rod_length))
+        return cf_error_set(err, CF_ERR_GEOMETRY,
+                            "with the pin at eccentricity (%g, %g) m the mechanism "
+                            "cannot turn: r + |d + e_y| = %.9g m >= l = %.9g m",
+                            e[0], e[1], m->crank_length + fabs(offset), m->rod_length);
+    model->pin_offset = offset;
+    model->slider_shift = e[0];
+    return CF_OK;
+}
+
 /* I = J1 + m1 a1^2 + Jf + m2 |G2'|^2 + J2 phi'^2 + m3 x'^2 and
  * C = m2 G2'.G2'' + J2 phi' phi'' + m3 x' x'' (MODEL.md §2). */
 static void inertia_terms(const cf_mechanism *m, const cf_kinematics *k,
@@ -95,8 +116,8 @@ cf_status cf_ideal_inertia(const cf_ideal *model, double theta, double *inertia,
                            double *inertia_rate, cf_error *err)
 {
     cf_kinematics k;
-    cf_status status = cf_kinematics_eval(&model->mechanism, model->mechanism.offset,
-                                          0.0, theta, 0.0, 0.0, &k, err);
+    cf_status status = cf_kinematics_eval(&model->mechanism, model->pin_offset,
+                                          model->slider_shift, theta, 0.0, 0.0, &k, err);
     if (status != CF_OK)
         return status;
     inertia_terms(&model->mechanism, &k, inertia, inertia_rate);
@@ -185,8 +206,8 @@ static cf_status dynamics(const cf_ideal *model, double theta, double omega,
                           dynamics_terms *dt, cf_error *err)
 {
     const cf_mechanism *m = &model->mechanism;
-    cf_status status = cf_kinematics_eval(m, m->offset, 0.0, theta, omega, 0.0,
-                                          &dt->kin, err);
+    cf_status status = cf_kinematics_eval(m, model->pin_offset, model->slider_shift,
+                                          theta, omega, 0.0, &dt->kin, err);
     if (status != CF_OK)
         return status;
     inertia_terms(m, &dt->kin, &dt->inertia, &dt->inertia_rate);
@@ -257,7 +278,8 @@ cf_status cf_ideal_evaluate(const cf_ideal *model, double t, double theta,
 
     memset(s, 0, sizeof *s);
     s->t = t;
-    status = cf_kinematics_eval(m, m->offset, 0.0, theta, omega, alpha, &s->kin, err);
+    status = cf_kinematics_eval(m, model->pin_offset, model->slider_shift, theta, omega,
+                                alpha, &s->kin, err);
     if (status != CF_OK)
         return status;
     s->drive_torque = torque;

@@ -20,6 +20,9 @@ const char *cf_status_name(cf_status status)
     case CF_ERR_INTEGRATOR: return "CF_ERR_INTEGRATOR";
     case CF_ERR_CRANK_REVERSED: return "CF_ERR_CRANK_REVERSED";
     case CF_ERR_NONFINITE: return "CF_ERR_NONFINITE";
+    case CF_ERR_CONTACT: return "CF_ERR_CONTACT";
+    case CF_ERR_CHATTER: return "CF_ERR_CHATTER";
+    case CF_ERR_FILM: return "CF_ERR_FILM";
     case CF_INTERRUPTED: return "CF_INTERRUPTED";
     case CF_STOPPED_BY_CALLER: return "CF_STOPPED_BY_CALLER";
     }

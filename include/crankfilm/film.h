@@ -132,6 +132,9 @@ cf_status cf_film_accept(cf_film *film);
 cf_status cf_film_fields(const cf_film *film, const double **pressure,
                          const double **fraction, size_t *n_alpha, size_t *n_z);
 
+/* Non-zero when the model carries state between accepted solves (JFO). */
+int cf_film_has_memory(const cf_film *film);
+
 /* Number of solves since creation (statistics). */
 long cf_film_solve_count(const cf_film *film);
 

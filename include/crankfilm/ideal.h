@@ -59,6 +59,13 @@ const cf_mechanism *cf_ideal_mechanism(const cf_ideal *model);
 const cf_drive *cf_ideal_drive(const cf_ideal *model);
 const cf_load *cf_ideal_load(const cf_ideal *model);
 
+/* Places the pin at a fixed eccentricity e in its bore (MODEL.md §2, last
+ * paragraph): the rigid mechanism then has the guide offset d + e_y at the
+ * pin, and the slider (bore centre) sits at x_B - e_x.  Zero by default.
+ * Fails with CF_ERR_GEOMETRY if the shifted mechanism cannot turn. */
+cf_status cf_ideal_set_pin_eccentricity(cf_ideal *model, const double e[2],
+                                        cf_error *err);
+
 /* Generalized inertia I(theta) and C(theta) = I'(theta)/2. */
 cf_status cf_ideal_inertia(const cf_ideal *model, double theta, double *inertia,
                            double *inertia_rate, cf_error *err);

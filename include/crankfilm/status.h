@@ -25,6 +25,9 @@ typedef enum {
     CF_ERR_INTEGRATOR,     /* CVODE gave up (message has its flag) */
     CF_ERR_CRANK_REVERSED, /* the crank turned back where the run needs it not to */
     CF_ERR_NONFINITE,      /* a NaN or infinity appeared in the state */
+    CF_ERR_CONTACT,        /* the pin touched its bore in a lubricated-only run */
+    CF_ERR_CHATTER,        /* the hybrid joint switched too often to go on */
+    CF_ERR_FILM,           /* a film solve failed (message says why) */
     CF_INTERRUPTED,        /* the caller asked the run to stop */
     CF_STOPPED_BY_CALLER   /* a sample callback returned non-zero */
 } cf_status;
