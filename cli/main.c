@@ -309,11 +309,13 @@ static int on_sample(const cf_ideal_sample *s, void *user)
     return 0;
 }
 
-static int on_step(double fraction, double t, void *user)
+static int on_step(double fraction, double t, double theta, void *user)
 {
     run_context *ctx = user;
     if (cli_stop_requested)
         return 1;
+    if (ctx->summary.samples > 0)
+        ctx->revolutions = (theta - ctx->theta0) / (2 * CF_PI);
     cli_progress_update(&ctx->progress, fraction, t, ctx->revolutions);
     return 0;
 }

@@ -279,7 +279,7 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         double fraction = options->end_type == CF_END_TIME
                               ? t / options->end_time
                               : (theta_now - theta0) / (run.theta_end - theta0);
-        if (monitor && monitor(fraction, t, monitor_user)) {
+        if (monitor && monitor(fraction, t, theta_now, monitor_user)) {
             status = cf_error_set(err, CF_INTERRUPTED,
                                   "interrupted at t = %.9g s, %.6g revolutions into "
                                   "the run", t, (theta_now - theta0) / two_pi);

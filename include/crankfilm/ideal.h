@@ -119,9 +119,10 @@ typedef struct {
  * CF_STOPPED_BY_CALLER (e.g. a write failed). */
 typedef int (*cf_sample_fn)(const cf_ideal_sample *sample, void *user);
 
-/* Called after every internal step with the fraction of the run done;
- * non-zero stops the run with CF_INTERRUPTED (e.g. on Ctrl-C). */
-typedef int (*cf_monitor_fn)(double fraction, double t, void *user);
+/* Called after every internal step with the fraction of the run done, the
+ * time and the crank angle reached (not wrapped); non-zero stops the run
+ * with CF_INTERRUPTED (e.g. on Ctrl-C). */
+typedef int (*cf_monitor_fn)(double fraction, double t, double theta, void *user);
 
 /* Where a run ended: always filled, whatever the status. */
 typedef struct {
