@@ -33,6 +33,8 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+# LAPACK band solvers (and BLAS) for the finite-volume film (src/film_fvm*.c).
+pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapacke lapack blas)
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
@@ -52,7 +54,8 @@ target_compile_options(crankfilm PRIVATE ${CRANKFILM_WARNINGS})
 target_compile_definitions(crankfilm PRIVATE
   CRANKFILM_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(crankfilm
-  PRIVATE PkgConfig::INIH PkgConfig::CJSON ${UDUNITS2_LIBRARY} ${SUNDIALS_LIBRARIES}
+  PRIVATE PkgConfig::INIH PkgConfig::CJSON PkgConfig::LAPACK ${UDUNITS2_LIBRARY}
+          ${SUNDIALS_LIBRARIES}
   PUBLIC m)
 set_target_properties(crankfilm PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

@@ -59,7 +59,7 @@ void cf_film_options_default(cf_film_options *o)
 
 const cf_film_type *cf_film_type_by_name(const char *name)
 {
-    const cf_film_type *const all[] = {cf_film_short, cf_film_long};
+    const cf_film_type *const all[] = {cf_film_short, cf_film_long, cf_film_fvm};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; ++i)
         if (all[i] && strcmp(all[i]->name, name) == 0)
             return all[i];

@@ -1,0 +1,395 @@
+/*
+ * Finite-volume solution of the finite-length Reynolds equation
+ * (MODEL.md §4) with Gümbel, Reynolds or mass-conserving (JFO) cavitation:
+ * the film type cf_film_fvm.  This file holds the type table, the grid, the
+ * discretization of the right-hand side and the loads; film_fvm_sep.c and
+ * film_fvm_cav.c the solvers; film_fvm.h the grid and the face
+ * coefficients; docs/film.md the derivation and the measured accuracy.
+ *
+ * Integrating the Reynolds equation over cell P = (i, j) (in alpha and z,
+ * i.e. dividing the surface integral by R):
+ *
+ *   (dz / (R^2 da)) [h_e^3 (p_E - p_P) - h_w^3 (p_P - p_W)]
+ *     + (da / dz) h_i^3 [(p_N - p_P) - (p_P - p_S)]
+ *   = 6 mu omega_j dz (h_e - h_w) + 12 mu da dz dh/dt(alpha_i)
+ *
+ * h at a face is the exact film thickness there (h is known in closed form,
+ * so no average of cell values is needed; the midpoint value of h^3 is a
+ * second-order face coefficient like the arithmetic or harmonic mean, which
+ * matter when a coefficient jumps, and h does not).  The z-faces lie at the
+ * cell's own alpha, where h is h_i.  The Couette integral is exact, the
+ * squeeze term the midpoint rule.  Writing it A p = beta, A is symmetric
+ * positive definite and an M-matrix.  Dirichlet p = 0 sits on the end faces
+ * z = -L/2, +L/2, half a cell from the centres; the zero-flux mid-plane
+ * face closes the half-bearing problem (film_fvm.h).  Second order in da
+ * and dz (measured: docs/film.md).
+ */
+#include "crankfilm/film.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "crankfilm/mechanism.h"   /* CF_PI */
+#include "film_fvm.h"
+
+/* A grid below this says nothing about a film: 8 cells a revolution put 2
+ * in the pressure hump, 2 rows leave one row a half.  Above the upper
+ * limit the band storage (n (6 nzc + 1) doubles) stops being sensible. */
+enum { FVM_MIN_ALPHA = 8, FVM_MIN_Z = 2 };
+#define FVM_MAX_NODES 4000000.0
+
+static void fvm_free(void *state)
+{
+    fvm_state *s = state;
+    if (!s)
+        return;
+    void *blocks[] = {s->cos_c, s->sin_c, s->cos_e, s->sin_e, s->cell_cos, s->cell_sin,
+                      s->supply, s->h, s->h3, s->he, s->he3, s->hdot, s->beta, s->p,
+                      s->theta, s->p_out, s->theta_out, s->q, s->lambda, s->qsum,
+                      s->ring, s->ring_pos, s->mode_ab, s->mode_v, s->mode_w, s->work,
+                      s->idx, s->order, s->ab, s->rhs, s->fixv, s->ipiv, s->kind,
+                      s->fact_kind, s->reyn_set, s->set, s->set_acc, s->theta_acc};
+    for (size_t k = 0; k < sizeof blocks / sizeof blocks[0]; ++k)
+        free(blocks[k]);
+    free(s);
+}
+
+static cf_status check_options(const cf_film_options *o, cf_error *err)
+{
+    if (o->cavitation != CF_CAVITATION_GUMBEL && o->cavitation != CF_CAVITATION_REYNOLDS &&
+        o->cavitation != CF_CAVITATION_JFO)
+        return cf_error_set(err, CF_ERR_INVALID, "fvm film: unknown cavitation model %d",
+                            (int)o->cavitation);
+    if (o->n_alpha < FVM_MIN_ALPHA || o->n_z < FVM_MIN_Z)
+        return cf_error_set(err, CF_ERR_INVALID, "fvm film grid %zu x %zu (alpha x z): "
+                            "expected at least %d x %d cells", o->n_alpha, o->n_z,
+                            FVM_MIN_ALPHA, FVM_MIN_Z);
+    if ((double)o->n_alpha * (double)o->n_z > FVM_MAX_NODES)
+        return cf_error_set(err, CF_ERR_INVALID, "fvm film grid %zu x %zu: more than "
+                            "%.0f cells", o->n_alpha, o->n_z, FVM_MAX_NODES);
+    if (o->cavitation != CF_CAVITATION_GUMBEL) {
+        if (!(isfinite(o->tolerance) && o->tolerance > 0 && o->tolerance < 1))
+            return cf_error_set(err, CF_ERR_INVALID, "fvm film tolerance %g: expected a "
+                                "relative tolerance in (0, 1)", o->tolerance);
+        if (o->max_iterations < 1)
+            return cf_error_set(err, CF_ERR_INVALID, "fvm film max_iterations %ld: "
+                                "expected at least 1", o->max_iterations);
+    }
+    const cf_supply *sp = &o->supply;
+    if (sp->enabled) {
+        if (!(isfinite(sp->angle) && isfinite(sp->angular_width) &&
+              sp->angular_width > 0 && sp->angular_width <= 2 * CF_PI))
+            return cf_error_set(err, CF_ERR_INVALID, "oil supply at %g rad, %g rad wide: "
+                                "expected a finite angle and a width in (0, 2 pi]",
+                                sp->angle, sp->angular_width);
+        if (!(isfinite(sp->axial_width) && sp->axial_width > 0))
+            return cf_error_set(err, CF_ERR_INVALID, "oil supply axial width %g m: "
+                                "expected > 0", sp->axial_width);
+        if (!(isfinite(sp->pressure) && sp->pressure >= 0))
+            return cf_error_set(err, CF_ERR_INVALID, "oil supply pressure %g Pa: "
+                                "expected a finite gauge pressure >= 0", sp->pressure);
+    }
+    return CF_OK;
+}
+
+static cf_status fvm_alloc(const cf_bearing *b, const cf_film_options *o, void **state,
+                           cf_error *err)
+{
+    *state = NULL;
+    cf_status status = check_options(o, err);
+    if (status != CF_OK)
+        return status;
+    fvm_state *s = calloc(1, sizeof *s);
+    if (!s)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the fvm film");
+    s->opt = *o;
+    s->na = (int)o->n_alpha;
+    s->nz = (int)o->n_z;
+    s->half = s->nz % 2 == 0;
+    s->nzc = s->half ? s->nz / 2 : s->nz;
+    s->n = s->na * s->nzc;
+    s->R = b->radius;
+    s->L = b->length;
+    s->c = b->clearance;
+    s->mu = b->viscosity;
+    s->da = 2 * CF_PI / s->na;
+    s->dz = s->L / s->nz;
+    s->cx = s->dz / (s->R * s->R * s->da);
+    s->cz = s->da / s->dz;
+    const size_t na = (size_t)s->na, m = (size_t)s->nzc, n = (size_t)s->n;
+    const size_t ldab = 6 * m + 1, nw = na > m ? na : m;
+    int jfo = o->cavitation == CF_CAVITATION_JFO;
+    int ok = 1;
+#define FVM_ALLOC(ptr, count) ok = ok && ((ptr) = calloc((count), sizeof *(ptr))) != NULL
+    FVM_ALLOC(s->cos_c, na);
+    FVM_ALLOC(s->sin_c, na);
+    FVM_ALLOC(s->cos_e, na);
+    FVM_ALLOC(s->sin_e, na);
+    FVM_ALLOC(s->cell_cos, na);
+    FVM_ALLOC(s->cell_sin, na);
+    FVM_ALLOC(s->h, na);
+    FVM_ALLOC(s->h3, na);
+    FVM_ALLOC(s->he, na);
+    FVM_ALLOC(s->he3, na);
+    FVM_ALLOC(s->hdot, na);
+    FVM_ALLOC(s->beta, na);
+    FVM_ALLOC(s->p, n);
+    FVM_ALLOC(s->p_out, na * (size_t)s->nz);
+    FVM_ALLOC(s->q, m * m);
+    FVM_ALLOC(s->lambda, m);
+    FVM_ALLOC(s->qsum, m);
+    FVM_ALLOC(s->ring, na);
+    FVM_ALLOC(s->ring_pos, na);
+    FVM_ALLOC(s->mode_ab, 3 * na * m);
+    FVM_ALLOC(s->mode_v, na * m);
+    FVM_ALLOC(s->mode_w, m * m);
+    FVM_ALLOC(s->work, nw);
+    FVM_ALLOC(s->idx, n);
+    FVM_ALLOC(s->order, n);
+    FVM_ALLOC(s->ab, n * ldab);
+    FVM_ALLOC(s->rhs, n);
+    FVM_ALLOC(s->fixv, n);
+    FVM_ALLOC(s->ipiv, n);
+    FVM_ALLOC(s->kind, n);
+    FVM_ALLOC(s->fact_kind, n);
+    FVM_ALLOC(s->reyn_set, n);
+    if (jfo) {
+        FVM_ALLOC(s->theta, n);
+        FVM_ALLOC(s->theta_out, na * (size_t)s->nz);
+        FVM_ALLOC(s->set, n);
+        FVM_ALLOC(s->set_acc, n);
+        FVM_ALLOC(s->theta_acc, n);
+    }
+    if (o->supply.enabled)
+        FVM_ALLOC(s->supply, n);
+#undef FVM_ALLOC
+    if (!ok) {
+        fvm_free(s);
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the fvm film on a "
+                            "%zu x %zu grid", o->n_alpha, o->n_z);
+    }
+    for (int i = 0; i < s->na; ++i) {
+        double a = (i + 0.5) * s->da, ae = a + 0.5 * s->da;
+        s->cos_c[i] = cos(a);
+        s->sin_c[i] = sin(a);
+        s->cos_e[i] = cos(ae);
+        s->sin_e[i] = sin(ae);
+        /* exact integrals of cos, sin over the cell's alpha span */
+        s->cell_cos[i] = 2.0 * sin(0.5 * s->da) * s->cos_c[i];
+        s->cell_sin[i] = 2.0 * sin(0.5 * s->da) * s->sin_c[i];
+    }
+    if (o->supply.enabled) {
+        /* Supply nodes: cells whose centre lies in the patch (Dirichlet). */
+        int count = 0;
+        for (int j = 0; j < s->nzc; ++j) {
+            double z = -0.5 * s->L + (j + 0.5) * s->dz;
+            int in_z = o->supply.axial_width >= s->L || fabs(z) <= 0.5 * o->supply.axial_width;
+            for (int i = 0; i < s->na; ++i) {
+                double d = remainder((i + 0.5) * s->da - o->supply.angle, 2 * CF_PI);
+                int in = in_z && fabs(d) <= 0.5 * o->supply.angular_width;
+                s->supply[i + s->na * j] = (unsigned char)in;
+                count += in;
+            }
+        }
+        if (count == 0) {
+            fvm_free(s);
+            return cf_error_set(err, CF_ERR_INVALID, "oil supply %g rad x %g m holds no "
+                                "cell centre of the %zu x %zu grid: refine the grid or "
+                                "widen the supply", o->supply.angular_width,
+                                o->supply.axial_width, o->n_alpha, o->n_z);
+        }
+        s->has_supply = 1;
+    }
+    if (jfo) {
+        /* Initial accepted state: the bearing full of oil. */
+        for (size_t k = 0; k < n; ++k) {
+            s->theta_acc[k] = 1.0;
+            s->set_acc[k] = (s->supply && s->supply[k]) ? FVM_SUPPLY : FVM_FULL;
+        }
+    }
+    int info = cf_fvm_sep_init(s);
+    if (info != 0) {
+        fvm_free(s);
+        return cf_error_set(err, CF_ERR_INVALID, "fvm film: axial eigenproblem failed "
+                            "(LAPACK dstev info %d)", info);
+    }
+    *state = s;
+    return CF_OK;
+}
+
+/* Film thickness, its rate and the right-hand side beta (per alpha: beta
+ * does not depend on z). */
+static void prepare(fvm_state *s, const cf_film_input *in)
+{
+    const double ex = in->e[0], ey = in->e[1], vx = in->e_dot[0], vy = in->e_dot[1];
+    s->omega = in->journal_speed;
+    for (int i = 0; i < s->na; ++i) {
+        double h = s->c - ex * s->cos_c[i] - ey * s->sin_c[i];
+        double he = s->c - ex * s->cos_e[i] - ey * s->sin_e[i];
+        s->h[i] = h;
+        s->h3[i] = h * h * h;
+        s->he[i] = he;
+        s->he3[i] = he * he * he;
+        s->hdot[i] = -vx * s->cos_c[i] - vy * s->sin_c[i];
+    }
+    const double couette = 6.0 * s->mu * s->omega * s->dz;
+    const double squeeze = 12.0 * s->mu * s->da * s->dz;
+    for (int i = 0; i < s->na; ++i) {
+        int iw = i == 0 ? s->na - 1 : i - 1;
+        s->beta[i] = -(couette * (s->he[i] - s->he[iw]) + squeeze * s->hdot[i]);
+    }
+}
+
+/* Loads of the solved field (MODEL.md §4), on the computational grid and
+ * doubled for the half bearing.  Gümbel: negative pressures count as 0.
+ *   F = -R dz sum p (integral of cos, sin over the cell)
+ *   M = -mu omega R^3 da dz sum theta / h  +  (R / 2) dz sum p (h_e - h_w)
+ * the second term being -(R/2) integral h dp/dalpha after integration by
+ * parts (p is periodic and continuous), which needs no derivative of the
+ * truncated field.  The Couette term carries theta for JFO and the full
+ * film for Gümbel and Reynolds (the usual convention of design charts).
+ * Side leakage: the pressure flow out through both end faces. */
+static void loads(fvm_state *s, const cf_film_input *in, cf_film_result *res)
+{
+    const int na = s->na, m = s->nzc;
+    const double R = s->R, mu = s->mu;
+    double fx = 0, fy = 0, couette = 0, press = 0, leak = 0;
+    double pmax = 0.0;
+    int at = -1;
+    for (int j = 0; j < m; ++j) {
+        for (int i = 0; i < na; ++i) {
+            int k = i + na * j;
+            double p = s->p[k] > 0.0 ? s->p[k] : 0.0;
+            double th = s->theta ? s->theta[k] : 1.0;
+            int iw = i == 0 ? na - 1 : i - 1;
+            fx += p * s->cell_cos[i];
+            fy += p * s->cell_sin[i];
+            couette += th / s->h[i];
+            press += p * (s->he[i] - s->he[iw]);
+            if (p > pmax) {
+                pmax = p;
+                at = k;
+            }
+            double ends = (j == 0) + (j == m - 1 && !s->half);
+            leak += ends * 2.0 * s->cz * s->h3[i] * p;
+        }
+    }
+    double w = s->half ? 2.0 : 1.0;
+    res->force[0] = -w * R * s->dz * fx;
+    res->force[1] = -w * R * s->dz * fy;
+    res->torque = w * (-mu * s->omega * R * R * R * s->da * s->dz * couette +
+                       0.5 * R * s->dz * press);
+    res->side_leakage = w * R / (12.0 * mu) * leak;
+    double e = hypot(in->e[0], in->e[1]);
+    res->h_min = s->c - e;
+    res->h_min_angle = e > 0 ? atan2(in->e[1], in->e[0]) : 0.0;
+    res->p_max = pmax;
+    if (at >= 0) {
+        res->p_max_angle = remainder(((at % na) + 0.5) * s->da, 2 * CF_PI);
+        res->p_max_z = -0.5 * s->L + ((at / na) + 0.5) * s->dz;
+    } else {
+        res->p_max_angle = res->h_min_angle;
+        res->p_max_z = 0.0;
+    }
+}
+
+/* The whole-bearing fields, mirrored about the mid-plane when half. */
+static void publish(fvm_state *s)
+{
+    const int na = s->na, nz = s->nz;
+    for (int j = 0; j < nz; ++j) {
+        int jc = (s->half && j >= s->nzc) ? nz - 1 - j : j;
+        for (int i = 0; i < na; ++i) {
+            double p = s->p[i + na * jc];
+            s->p_out[i + na * j] = p > 0.0 ? p : 0.0;
+            if (s->theta_out)
+                s->theta_out[i + na * j] = s->theta[i + na * jc];
+        }
+    }
+}
+
+static cf_status fvm_solve(void *state, const cf_bearing *b, const cf_film_input *in,
+                           cf_film_result *res, cf_error *err)
+{
+    fvm_state *s = state;
+    (void)b;   /* the bearing of alloc: the wrapper passes the same */
+    if (!(isfinite(in->e[0]) && isfinite(in->e[1]) && isfinite(in->e_dot[0]) &&
+          isfinite(in->e_dot[1]) && isfinite(in->journal_speed) && isfinite(in->dt) &&
+          in->dt >= 0.0))
+        return cf_error_set(err, CF_ERR_NONFINITE, "fvm film: input not finite (or "
+                            "dt < 0)");
+    if (!(hypot(in->e[0], in->e[1]) < s->c))
+        return cf_error_set(err, CF_ERR_INVALID, "fvm film: eccentricity ratio %g >= 1",
+                            hypot(in->e[0], in->e[1]) / s->c);
+    s->solved = 0;
+    prepare(s, in);
+    long iterations = 0;
+    int converged = 1;
+    cf_status status = CF_OK;
+    switch (s->opt.cavitation) {
+    case CF_CAVITATION_GUMBEL: {
+        int info;
+        if (!s->has_supply) {
+            info = cf_fvm_sep_solve(s, in->e);
+        } else {
+            for (int k = 0; k < s->n; ++k) {
+                s->kind[k] = s->supply[k] ? FVM_FIXED : FVM_FREE;
+                s->fixv[k] = s->supply[k] ? s->opt.supply.pressure : 0.0;
+            }
+            info = cf_fvm_band_spd(s, s->kind, s->fixv, in->e);
+        }
+        if (info != 0)
+            status = cf_error_set(err, CF_ERR_NONFINITE, "fvm film: the linear solve "
+                                  "failed (LAPACK info %d)", info);
+        break;
+    }
+    case CF_CAVITATION_REYNOLDS:
+        status = cf_fvm_reynolds(s, in->e, &iterations, &converged, err);
+        break;
+    case CF_CAVITATION_JFO:
+        status = cf_fvm_jfo(s, in, &iterations, &converged, err);
+        break;
+    }
+    if (status != CF_OK)
+        return status;
+    loads(s, in, res);
+    res->converged = converged;
+    res->iterations = iterations;
+    publish(s);
+    s->solved = 1;
+    return CF_OK;
+}
+
+static cf_status fvm_accept(void *state)
+{
+    fvm_state *s = state;
+    if (s->opt.cavitation != CF_CAVITATION_JFO || !s->solved)
+        return CF_OK;
+    memcpy(s->set_acc, s->set, (size_t)s->n);
+    memcpy(s->theta_acc, s->theta, (size_t)s->n * sizeof *s->theta);
+    return CF_OK;
+}
+
+static cf_status fvm_fields(const void *state, const double **pressure,
+                            const double **fraction, size_t *n_alpha, size_t *n_z)
+{
+    const fvm_state *s = state;
+    *pressure = s->p_out;
+    if (fraction)
+        *fraction = s->theta_out;
+    *n_alpha = (size_t)s->na;
+    *n_z = (size_t)s->nz;
+    return CF_OK;
+}
+
+static const cf_film_type fvm_type = {
+    .name = "fvm",
+    .alloc = fvm_alloc,
+    .solve = fvm_solve,
+    .accept = fvm_accept,
+    .fields = fvm_fields,
+    .free = fvm_free,
+};
+
+const cf_film_type *const cf_film_fvm = &fvm_type;

@@ -1,0 +1,133 @@
+/*
+ * The finite-volume film model (film_fvm*.c), private: the state shared by
+ * the grid and load code (film_fvm.c), the separable direct solver for the
+ * linear problem (film_fvm_sep.c) and the band solvers behind the
+ * complementarity (cavitation) iterations (film_fvm_cav.c).
+ * docs/film.md explains the discretization; MODEL.md §4 the equation.
+ *
+ * Grid: cell-centred finite volumes.  Cell (i, j) has its centre at
+ *     alpha_i = (i + 1/2) 2 pi / n_alpha,   z_j = -L/2 + (j + 1/2) L / n_z,
+ * the same points the closed-form models tabulate their fields on.  When
+ * n_z is even the problem (no supply feature can break it: a supply patch
+ * is centred on the mid-plane) is symmetric about z = 0, and only the
+ * lower half, nzc = n_z / 2 rows, is solved with a zero-flux face at the
+ * mid-plane; for odd n_z all rows are solved.  "Node" below is one cell of
+ * that computational grid, numbered i + n_alpha j.
+ */
+#ifndef CRANKFILM_FILM_FVM_H
+#define CRANKFILM_FILM_FVM_H
+
+#include <stddef.h>
+
+#include "crankfilm/film.h"
+
+enum { FVM_FREE = 0, FVM_FIXED = 1 };   /* node kinds of a band solve */
+enum { FVM_FULL = 0, FVM_CAVITATED = 1, FVM_SUPPLY = 2 };  /* JFO node sets */
+
+typedef struct {
+    /* ---- set at alloc */
+    cf_film_options opt;
+    int na, nz;            /* user grid (whole bearing) */
+    int nzc;               /* computed rows: nz / 2 (half) or nz */
+    int half;              /* 1: rows 0 .. nzc-1 of the lower half only */
+    int n;                 /* na * nzc nodes */
+    double R, L, c, mu;
+    double da, dz;
+    double *cos_c, *sin_c;      /* at cell centres [na] */
+    double *cos_e, *sin_e;      /* at east faces alpha_i + da/2 [na] */
+    double *cell_cos, *cell_sin;/* exact integrals over a cell's alpha span [na] */
+    unsigned char *supply;      /* 1 on supply nodes [n]; NULL without supply */
+    int has_supply;
+
+    /* ---- per solve: film thickness and the right-hand side */
+    double *h, *h3;        /* at cell centres [na] */
+    double *he, *he3;      /* at east faces [na] */
+    double *hdot;          /* dh/dt at cell centres [na] */
+    double *beta;          /* right-hand side of A p = beta, per alpha [na] */
+    double cx, cz;         /* face weights: dz/(R^2 da), da/dz */
+    double omega;
+
+    /* ---- the solution on the computational grid */
+    double *p;             /* [n]; the linear solution for Gümbel */
+    double *theta;         /* JFO film fraction [n]; NULL otherwise */
+    /* ---- fields on the whole grid, alpha fastest, for fields() */
+    double *p_out, *theta_out;
+
+    /* ---- separable solver (film_fvm_sep.c) */
+    double *q;             /* eigenvectors of the axial stiffness [nzc x nzc] */
+    double *lambda;        /* its eigenvalues [nzc] */
+    double *qsum;          /* sum_j q_jk [nzc] */
+    int *ring;             /* ring (interleaved) ordering: position -> i [na] */
+    int *ring_pos;         /* i -> position [na] */
+    double *mode_ab;       /* band factors, 3 x na per mode [nzc] */
+    double *mode_v;        /* modal solutions [na x nzc] */
+    double *mode_w;        /* s_k q_jk [nzc x nzc] */
+    double *work;          /* [max(na, nzc)] */
+    double sep_e[2];       /* eccentricity of the factors in mode_ab */
+    int sep_valid;
+
+    /* ---- band solvers (film_fvm_cav.c) */
+    int *idx;              /* node -> unknown or -1 [n] */
+    int *order;            /* unknown -> node [n] */
+    double *ab;            /* band storage, n x (6 nzc + 1) */
+    double *rhs;           /* [n] */
+    double *fixv;          /* values of the fixed nodes of a band solve [n] */
+    int *ipiv;             /* [n] */
+    unsigned char *kind;   /* scratch node kinds [n] */
+    unsigned char *fact_kind;   /* kinds of the factors held in ab [n] */
+    double fact_e[2];
+    int fact_valid;        /* ab holds the SPD factors for fact_kind, fact_e */
+    int fact_n, fact_kd;
+    unsigned char *reyn_set;    /* last Reynolds active set (warm start) [n] */
+    int reyn_set_valid;
+
+    /* ---- JFO memory */
+    unsigned char *set, *set_acc;   /* FVM_FULL / _CAVITATED / _SUPPLY [n] */
+    double *theta_acc;              /* accepted film fraction [n] */
+    int solved;                     /* a solve happened since alloc/accept */
+} fvm_state;
+
+/* film_fvm_sep.c: the axial eigen-decomposition at alloc, and the direct
+ * solve of the linear problem A p = beta without supply nodes. */
+int cf_fvm_sep_init(fvm_state *s);
+int cf_fvm_sep_solve(fvm_state *s, const double e[2]);
+
+/* film_fvm_cav.c */
+/* Linear problem with the FVM_FIXED nodes of kind[] held at fixed[] (Dirichlet),
+ * solved by band Cholesky.  Returns 0, or the LAPACK info. */
+int cf_fvm_band_spd(fvm_state *s, const unsigned char *kind, const double *fixed,
+                    const double e[2]);
+/* Reynolds (Swift–Stieber) LCP by the primal-dual active-set method. */
+cf_status cf_fvm_reynolds(fvm_state *s, const double e[2], long *iterations,
+                          int *converged, cf_error *err);
+/* Mass-conserving JFO complementarity problem. */
+cf_status cf_fvm_jfo(fvm_state *s, const cf_film_input *in, long *iterations,
+                     int *converged, cf_error *err);
+
+/* Diffusion coefficients of node (i, j): east, west, north, south faces
+ * (north = towards z = 0).  A boundary face to p = 0 is reported in *bnd. */
+static inline void cf_fvm_coefs(const fvm_state *s, int i, int j, double *ae, double *aw,
+                                double *an, double *as, double *bnd)
+{
+    int iw = i == 0 ? s->na - 1 : i - 1;
+    *ae = s->cx * s->he3[i];
+    *aw = s->cx * s->he3[iw];
+    double a = s->cz * s->h3[i];
+    *bnd = 0.0;
+    /* Dirichlet p = 0 at z = -L/2 on the face half a cell away. */
+    if (j == 0) {
+        *as = 0.0;
+        *bnd += 2.0 * a;
+    } else {
+        *as = a;
+    }
+    if (j == s->nzc - 1) {
+        *an = 0.0;
+        if (!s->half)
+            *bnd += 2.0 * a;   /* z = +L/2; the mid-plane face carries no flux */
+    } else {
+        *an = a;
+    }
+}
+
+#endif

@@ -1,0 +1,256 @@
+/*
+ * The finite-volume film (cf_film_fvm) with Gümbel conditions against the
+ * closed forms and against itself: short- and long-bearing limits, grid
+ * convergence order, pure squeeze, reversal of the journal speed.
+ * Issue 3, "Tests that could fail".
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "check.h"
+#include "crankfilm/film.h"
+
+static const double R = 0.01, C = 1e-5, MU = 0.01;
+
+/* Solves one state; returns the film so the caller can read its fields.
+ * supply: an axial groove at alpha = pi (the widest film for e along +x). */
+static cf_film *solve_supply(const cf_film_type *type, cf_cavitation cav, double length,
+                             size_t na, size_t nz, int supply, const cf_film_input *in,
+                             cf_film_result *res)
+{
+    cf_bearing b = {R, length, C, MU};
+    cf_film_options o;
+    cf_film_options_default(&o);
+    o.cavitation = cav;
+    o.n_alpha = na;
+    o.n_z = nz;
+    o.store_fields = 1;
+    if (supply) {
+        o.supply.enabled = 1;
+        o.supply.angle = 3.14159265358979323846;
+        o.supply.angular_width = 0.35;
+        o.supply.axial_width = 0.8 * length;
+        o.supply.pressure = 1e4;
+    }
+    cf_film *f = NULL;
+    cf_error err;
+    if (cf_film_create(type, &b, &o, &f, &err) != CF_OK) {
+        fprintf(stderr, "create %s: %s\n", type->name, err.message);
+        exit(2);
+    }
+    if (cf_film_solve(f, in, res, &err) != CF_OK) {
+        fprintf(stderr, "solve %s: %s\n", type->name, err.message);
+        exit(2);
+    }
+    return f;
+}
+
+static cf_film *solve(const cf_film_type *type, cf_cavitation cav, double length,
+                      size_t na, size_t nz, const cf_film_input *in, cf_film_result *res)
+{
+    return solve_supply(type, cav, length, na, nz, 0, in, res);
+}
+
+static double rel_force_error(const cf_film_result *a, const cf_film_result *b)
+{
+    return hypot(a->force[0] - b->force[0], a->force[1] - b->force[1]) /
+           hypot(b->force[0], b->force[1]);
+}
+
+/* Short bearing: the Ocvirk solution drops the circumferential pressure
+ * flow, an error of relative order (L/D)^2 growing with eps (the film near
+ * h_min varies over a length ~ R sqrt(1 - eps)).  Measured at 288 x 64:
+ * L/D = 1/64 gives 3e-4 (eps 0.3), 1.2e-4 (0.6), 1.9e-3 (0.9), the first
+ * two at the floor of the z discretization (64 rows: ~3e-4).  Tolerance
+ * 3e-3 covers them all; the eps = 0.9 error must also fall by the factor
+ * (L/D)^2 predicts, 4 per halving of L/D (measured 4.0; > 3 required). */
+static void short_limit(void)
+{
+    const double eps_list[] = {0.3, 0.6, 0.9};
+    for (int k = 0; k < 3; ++k) {
+        double eps = eps_list[k], err[3];
+        const double ld[3] = {1.0 / 16, 1.0 / 32, 1.0 / 64};
+        for (int m = 0; m < 3; ++m) {
+            cf_film_input in = {{eps * C * cos(0.4), eps * C * sin(0.4)}, {0, 0}, 100.0, 0};
+            cf_film_result a, b;
+            cf_film_free(solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R * ld[m], 288, 64,
+                               &in, &a));
+            cf_film_free(solve(cf_film_short, CF_CAVITATION_GUMBEL, 2 * R * ld[m], 72, 8,
+                               &in, &b));
+            err[m] = rel_force_error(&a, &b);
+            /* the friction torque is dominated by the Couette term, the same
+             * in both: agreement to the same order */
+            CHECK_NEAR(a.torque / b.torque, 1.0, 0.03);
+        }
+        printf("short limit eps %.1f: relative force error %.3e %.3e %.3e\n", eps, err[0],
+               err[1], err[2]);
+        CHECK(err[2] < 3e-3);
+        if (eps == 0.9)
+            CHECK(err[0] / err[1] > 3.0);
+    }
+}
+
+/* Long bearing: the end leakage costs a relative force of order D/L (the
+ * pressure falls to 0 within about a diameter of each end): measured
+ * 0.24 / 0.059 (eps 0.3), 0.20 / 0.049 (0.6), 0.106 / 0.026 (0.9) at
+ * L/D = 4 / 16.  Required: error below 0.07 at L/D = 16 and a ratio
+ * between 3 and 5 over the fourfold L (first order in D/L gives 4).  Far
+ * from the ends the pressure is the Sommerfeld one: the mid-plane peak
+ * agrees to the alpha discretization error (measured 2.5e-5 ... 3.9e-4 at
+ * 288 cells; 1e-3 required). */
+static void long_limit(void)
+{
+    const double eps_list[] = {0.3, 0.6, 0.9};
+    for (int k = 0; k < 3; ++k) {
+        double eps = eps_list[k], err[2], pmid = 0;
+        cf_film_result b;
+        const double ld[2] = {4, 16};
+        for (int m = 0; m < 2; ++m) {
+            cf_film_input in = {{eps * C, 0}, {0, 0}, 100.0, 0};
+            cf_film_result a;
+            size_t nz = (size_t)(16 * ld[m]);
+            cf_film *f = solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R * ld[m], 288, nz,
+                               &in, &a);
+            cf_film_free(solve(cf_film_long, CF_CAVITATION_GUMBEL, 2 * R * ld[m], 72, 8,
+                               &in, &b));
+            err[m] = rel_force_error(&a, &b);
+            const double *p;
+            size_t na, nzf;
+            cf_film_fields(f, &p, NULL, &na, &nzf);
+            pmid = 0;
+            for (size_t i = 0; i < na; ++i)
+                pmid = fmax(pmid, 0.5 * (p[i + na * (nzf / 2)] + p[i + na * (nzf / 2 - 1)]));
+            cf_film_free(f);
+        }
+        printf("long limit eps %.1f: relative force error %.3e %.3e, mid-plane p_max %.6g"
+               " vs %.6g\n", eps, err[0], err[1], pmid, b.p_max);
+        CHECK(err[1] < 0.07);
+        CHECK(err[0] / err[1] > 3.0 && err[0] / err[1] < 5.0);
+        CHECK_NEAR(pmid / b.p_max, 1.0, 1e-3);
+    }
+}
+
+/* Observed order on 36x12, 72x24, 144x48 (refinement ratio 2):
+ * log2((F1 - F2) / (F2 - F3)) of each force component and of p_max.  The
+ * scheme is second order (film_fvm.c); measured 2.00, 1.98 (force).
+ * Within 0.3 of 2 required: a first-order error anywhere (a boundary
+ * flux, a load quadrature) would show as 1.  The state is pure rotation
+ * with e along +x, where the linear solution changes sign on alpha = 0
+ * and pi, both cell faces: Gümbel's truncation then adds no error that
+ * depends on where the zero falls inside a cell (elsewhere it adds an
+ * O(h^2) error of erratic sign, which spoils an observed order while
+ * keeping the accuracy: docs/film.md). */
+static void grid_order(void)
+{
+    cf_film_input in = {{0.6 * C, 0}, {0, 0}, 100.0, 0};
+    cf_film_result r[3];
+    for (int g = 0; g < 3; ++g)
+        cf_film_free(solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R, 36u << g, 12u << g, &in,
+                           &r[g]));
+    for (int c = 0; c < 2; ++c) {
+        double order = log2((r[0].force[c] - r[1].force[c]) / (r[1].force[c] - r[2].force[c]));
+        printf("grid order of F[%d]: %.3f (F = %.9g, %.9g, %.9g)\n", c, order, r[0].force[c],
+               r[1].force[c], r[2].force[c]);
+        CHECK_NEAR(order, 2.0, 0.3);
+    }
+    /* the torque converges as fast */
+    double order = log2((r[0].torque - r[1].torque) / (r[1].torque - r[2].torque));
+    printf("grid order of M: %.3f\n", order);
+    CHECK_NEAR(order, 2.0, 0.3);
+}
+
+/* Pure squeeze: omega_j = 0 exactly, the pin moving along its line of
+ * centres (at 30 degrees).  The force opposes the motion (antiparallel to
+ * e_dot to round-off: the problem is symmetric about the line of centres,
+ * and so is the grid when that line passes through a cell centre or face:
+ * here it does not, so the field is compared after rotation by
+ * interpolation-free means: a second run along alpha = 0). */
+static void pure_squeeze(void)
+{
+    const double ld = 1.0 / 32, eps = 0.5, v = 1e-3;
+    /* along +x: the grid is symmetric about alpha = 0 (cells i, na-1-i) */
+    cf_film_input in = {{eps * C, 0}, {v, 0}, 0.0, 0};
+    cf_film_result a, b;
+    cf_film *f = solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R * ld, 288, 64, &in, &a);
+    CHECK(a.force[0] < 0);
+    CHECK(fabs(a.force[1]) <= 1e-12 * fabs(a.force[0]));
+    const double *p;
+    size_t na, nz;
+    cf_film_fields(f, &p, NULL, &na, &nz);
+    double asym = 0, pmax = 0;
+    for (size_t j = 0; j < nz; ++j)
+        for (size_t i = 0; i < na; ++i) {
+            asym = fmax(asym, fabs(p[i + na * j] - p[(na - 1 - i) + na * j]));
+            pmax = fmax(pmax, p[i + na * j]);
+        }
+    CHECK(pmax > 0);
+    CHECK(asym <= 1e-12 * pmax);   /* round-off only: the discretization is symmetric */
+    cf_film_free(f);
+    /* Short-bearing squeeze: model error of order (L/D)^2 (measured 3.6e-3
+     * at L/D = 1/16, 5.5e-4 at 1/32 on 288 x 64); 3e-3 allowed at 1/32. */
+    cf_film_free(solve(cf_film_short, CF_CAVITATION_GUMBEL, 2 * R * ld, 72, 8, &in, &b));
+    printf("pure squeeze: fvm F_x %.9g, short %.9g\n", a.force[0], b.force[0]);
+    CHECK_NEAR(a.force[0] / b.force[0], 1.0, 3e-3);
+    CHECK(a.torque == 0.0 || fabs(a.torque) < 1e-9 * fabs(a.force[0]) * C);
+    /* at an arbitrary angle: the force is antiparallel to e_dot */
+    const double psi = 0.5236;
+    cf_film_input in2 = {{eps * C * cos(psi), eps * C * sin(psi)},
+                         {-v * cos(psi), -v * sin(psi)}, 0.0, 0};
+    cf_film_free(solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R, 72, 24, &in2, &a));
+    double cross = a.force[0] * in2.e_dot[1] - a.force[1] * in2.e_dot[0];
+    double dot = a.force[0] * in2.e_dot[0] + a.force[1] * in2.e_dot[1];
+    CHECK(dot < 0);   /* pulled apart: the film pulls back (Gümbel keeps p > 0 only) */
+    /* grid not aligned with the line of centres: the sideways part is a
+     * discretization effect, second order: below 1 % at 72 cells */
+    CHECK(fabs(cross) < 1e-2 * fabs(dot));
+}
+
+/* Reversing omega_j mirrors the field about the line of centres (alpha = 0
+ * here; cells i and na-1-i) and the tangential force and the torque change
+ * sign, to round-off (1e-10 relative), for each cavitation model, with and
+ * without the supply groove (symmetric about the line of centres). */
+static void reversal(void)
+{
+    for (int run = 0; run < 6; ++run) {
+        /* JFO needs the supply: without one its steady state is a bearing
+         * emptied by the side leakage (docs/film.md) */
+        int cav = run % 3, supply = run >= 3;
+        if (cav == 2 && !supply)
+            continue;
+        cf_film_input in = {{0.7 * C, 0}, {0, 0}, 120.0, 0};
+        cf_film_result a, b;
+        cf_film *fa = solve_supply(cf_film_fvm, (cf_cavitation)cav, 2 * R, 72, 24, supply,
+                                   &in, &a);
+        in.journal_speed = -in.journal_speed;
+        cf_film *fb = solve_supply(cf_film_fvm, (cf_cavitation)cav, 2 * R, 72, 24, supply,
+                                   &in, &b);
+        double scale = hypot(a.force[0], a.force[1]);
+        CHECK_NEAR(b.force[0], a.force[0], 1e-10 * scale);
+        CHECK_NEAR(b.force[1], -a.force[1], 1e-10 * scale);
+        CHECK_NEAR(b.torque, -a.torque, 1e-10 * fabs(a.torque));
+        CHECK(fabs(a.force[1]) > 0.1 * scale);   /* the test means something */
+        const double *pa, *pb;
+        size_t na, nz;
+        cf_film_fields(fa, &pa, NULL, &na, &nz);
+        cf_film_fields(fb, &pb, NULL, &na, &nz);
+        double d = 0;
+        for (size_t j = 0; j < nz; ++j)
+            for (size_t i = 0; i < na; ++i)
+                d = fmax(d, fabs(pa[i + na * j] - pb[(na - 1 - i) + na * j]));
+        CHECK(d <= 1e-10 * a.p_max);
+        cf_film_free(fa);
+        cf_film_free(fb);
+    }
+}
+
+int main(void)
+{
+    CHECK(cf_film_type_by_name("fvm") == cf_film_fvm);
+    short_limit();
+    long_limit();
+    grid_order();
+    pure_squeeze();
+    reversal();
+    return check_finish("test_film_fvm_limits");
+}
