@@ -10,3 +10,12 @@ if(BUILD_TESTING)
   add_test(NAME bench_ideal_smoke COMMAND bench_ideal --revolutions 2 --repeats 1)
   set_tests_properties(bench_ideal_smoke PROPERTIES TIMEOUT 120)
 endif()
+
+# One film solve per model and grid (issue 3).
+add_executable(bench_film bench_film.c)
+target_compile_options(bench_film PRIVATE ${CRANKFILM_WARNINGS})
+target_link_libraries(bench_film PRIVATE crankfilm)
+if(BUILD_TESTING)
+  add_test(NAME bench_film_smoke COMMAND bench_film --solves 3 --repeats 1)
+  set_tests_properties(bench_film_smoke PROPERTIES TIMEOUT 120)
+endif()
