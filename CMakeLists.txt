@@ -1,5 +1,16 @@
 cmake_minimum_required(VERSION 3.18)
-project(crankfilm VERSION 0.1.0 LANGUAGES C)
+# The version lives in include/crankfilm/version.h alone; read it from there.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/crankfilm/version.h CF_VERSION_LINES
+     REGEX "^#define CF_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX MATCH "CF_VERSION_${part} ([0-9]+)" _ "${CF_VERSION_LINES}")
+  set(CF_VERSION_${part} "${CMAKE_MATCH_1}")
+  if(CF_VERSION_${part} STREQUAL "")
+    message(FATAL_ERROR "include/crankfilm/version.h: no CF_VERSION_${part}")
+  endif()
+endforeach()
+project(crankfilm VERSION ${CF_VERSION_MAJOR}.${CF_VERSION_MINOR}.${CF_VERSION_PATCH}
+        LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -51,8 +62,6 @@ target_include_directories(crankfilm
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${UDUNITS2_INCLUDE_DIR} ${SUNDIALS_INCLUDE_DIR})
 target_compile_options(crankfilm PRIVATE ${CRANKFILM_WARNINGS})
-target_compile_definitions(crankfilm PRIVATE
-  CRANKFILM_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(crankfilm
   PRIVATE PkgConfig::INIH PkgConfig::CJSON PkgConfig::LAPACK ${UDUNITS2_LIBRARY}
           ${SUNDIALS_LIBRARIES}
@@ -64,8 +73,6 @@ file(GLOB CRANKFILM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.c)
 add_executable(crankfilm_cli ${CRANKFILM_CLI_SOURCES})
 set_target_properties(crankfilm_cli PROPERTIES OUTPUT_NAME crankfilm)
 target_compile_options(crankfilm_cli PRIVATE ${CRANKFILM_WARNINGS})
-target_compile_definitions(crankfilm_cli PRIVATE
-  CRANKFILM_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(crankfilm_cli PRIVATE crankfilm PkgConfig::CJSON)
 
 # ------------------------------------------------------------------ install

@@ -23,10 +23,8 @@
 #include "crankfilm/ideal.h"
 #include "crankfilm/output.h"
 #include "crankfilm/units.h"
+#include "crankfilm/version.h"
 
-#ifndef CRANKFILM_VERSION_STRING
-#define CRANKFILM_VERSION_STRING "unknown"
-#endif
 
 /* The one static of the program: a signal handler can do nothing else
  * safely than set a flag, and the monitor callback polls it. */
@@ -516,7 +514,7 @@ int main(int argc, char **argv)
         return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
     }
     if (a.version) {
-        printf("crankfilm %s\n", CRANKFILM_VERSION_STRING);
+        printf("crankfilm %s\n", cf_version());
         return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
     }
     if (!cmd) {

@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L   /* mkdir, stat */
 
 #include "crankfilm/output.h"
+#include "crankfilm/version.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -14,9 +15,6 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 
-#ifndef CRANKFILM_VERSION_STRING
-#define CRANKFILM_VERSION_STRING "unknown"
-#endif
 
 
 static char *cf_strdup(const char *s)
@@ -507,7 +505,7 @@ static int add_speed(cJSON *o, const cf_speed_stats *s)
 
 static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_info *info)
 {
-    int ok = add_string(root, "crankfilm_version", CRANKFILM_VERSION_STRING);
+    int ok = add_string(root, "crankfilm_version", cf_version());
 
     cJSON *c = add_object(root, "case");
     ok = ok && c && add_string(c, "file", info->case_file) &&
