@@ -46,6 +46,23 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 # LAPACK band solvers (and BLAS) for the finite-volume film (src/film_fvm*.c).
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapacke lapack blas)
+# HDF5, serial, for the pressure fields (src/output_fields.c).  Debian's
+# libhdf5-dev ships it as hdf5-serial.pc (hdf5.pc may point at an MPI
+# build); elsewhere CMake's FindHDF5 looks for it.
+pkg_check_modules(CF_HDF5 IMPORTED_TARGET hdf5-serial)
+if(CF_HDF5_FOUND)
+  add_library(crankfilm_hdf5 INTERFACE IMPORTED)
+  target_link_libraries(crankfilm_hdf5 INTERFACE PkgConfig::CF_HDF5)
+  set(CF_HDF5_PC_MODULE hdf5-serial)
+else()
+  set(HDF5_PREFER_PARALLEL FALSE)
+  find_package(HDF5 REQUIRED COMPONENTS C)
+  add_library(crankfilm_hdf5 INTERFACE IMPORTED)
+  target_include_directories(crankfilm_hdf5 INTERFACE ${HDF5_C_INCLUDE_DIRS})
+  target_compile_definitions(crankfilm_hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
+  target_link_libraries(crankfilm_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
+  set(CF_HDF5_PC_MODULE "")
+endif()
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2 REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h REQUIRED)
@@ -64,7 +81,7 @@ target_include_directories(crankfilm
 target_compile_options(crankfilm PRIVATE ${CRANKFILM_WARNINGS})
 target_link_libraries(crankfilm
   PRIVATE PkgConfig::INIH PkgConfig::CJSON PkgConfig::LAPACK ${UDUNITS2_LIBRARY}
-          ${SUNDIALS_LIBRARIES}
+          ${SUNDIALS_LIBRARIES} crankfilm_hdf5
   PUBLIC m)
 set_target_properties(crankfilm PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
@@ -81,6 +98,18 @@ install(TARGETS crankfilm crankfilm_cli
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/crankfilm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# What a static libcrankfilm.a needs besides itself: modules with a .pc
+# file go in Requires.private, the rest in Libs.private.
+set(CF_PC_REQUIRES_PRIVATE "inih libcjson lapacke lapack blas")
+set(CF_PC_LIBS_PRIVATE "-ludunits2 -lsundials_cvodes -lsundials_nvecserial -lsundials_sunmatrixdense -lsundials_sunlinsoldense")
+if(CF_HDF5_PC_MODULE)
+  string(APPEND CF_PC_REQUIRES_PRIVATE " ${CF_HDF5_PC_MODULE}")
+else()
+  foreach(lib ${HDF5_C_LIBRARIES})
+    string(APPEND CF_PC_LIBS_PRIVATE " ${lib}")
+  endforeach()
+endif()
+string(APPEND CF_PC_LIBS_PRIVATE " -lm")
 configure_file(crankfilm.pc.in crankfilm.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/crankfilm.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -18,6 +18,7 @@ PACKAGES=(
   gnuplot-nox       # crankfilm plot
   liblapacke-dev    # band Cholesky for the film solver
   libopenblas-dev
+  libhdf5-dev       # fields.h5, the pressure fields (the serial library)
   jq                # the CLI tests read summary.json with it
 )
 

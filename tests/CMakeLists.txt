@@ -1,6 +1,8 @@
 # Every tests/test_*.c is one test program and one CTest test; the small
 # assertion helpers live in check.h.  Tests run from the build folder with
 # CRANKFILM_SOURCE_DIR pointing at the sources (examples, fixtures).
+set(CRANKFILM_TESTS_USING_CJSON test_output test_output_joint)
+set(CRANKFILM_TESTS_USING_HDF5 test_output_joint)
 file(GLOB CRANKFILM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${CRANKFILM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -8,6 +10,15 @@ foreach(src ${CRANKFILM_TEST_SOURCES})
   target_compile_options(${name} PRIVATE ${CRANKFILM_WARNINGS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE crankfilm)
+  # What a test calls directly besides crankfilm is linked to it directly
+  # too: crankfilm links these privately, and a shared build does not pass
+  # them on.
+  if(name IN_LIST CRANKFILM_TESTS_USING_CJSON)
+    target_link_libraries(${name} PRIVATE PkgConfig::CJSON)
+  endif()
+  if(name IN_LIST CRANKFILM_TESTS_USING_HDF5)
+    target_link_libraries(${name} PRIVATE crankfilm_hdf5)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "CRANKFILM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRANKFILM_BIN=$<TARGET_FILE:crankfilm_cli>"
