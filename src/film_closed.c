@@ -140,4 +140,6 @@ void cf_closed_finish(const cf_bearing *b, const cf_film_input *in,
                   0.5 * c * loc->eps * tangential;
     res->h_min = c * (1.0 - loc->eps);
     res->h_min_angle = loc->psi;
+    res->converged = 1;       /* closed form: nothing to iterate */
+    res->iterations = 0;
 }

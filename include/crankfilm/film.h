@@ -113,7 +113,7 @@ extern const cf_film_type *const cf_film_short;   /* Ocvirk, L/D -> 0 */
 extern const cf_film_type *const cf_film_long;    /* Sommerfeld, L/D -> inf */
 extern const cf_film_type *const cf_film_fvm;     /* finite volumes, finite L/D */
 
-/* Finds a model by name ("short", "long"); NULL if none. */
+/* Finds a model by name ("short", "long", "fvm"); NULL if none. */
 const cf_film_type *cf_film_type_by_name(const char *name);
 
 typedef struct cf_film cf_film;

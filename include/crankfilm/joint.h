@@ -1,0 +1,142 @@
+/*
+ * crankfilm — the slider–crank with clearance at the rod–slider joint
+ * (MODEL.md §3 and §5).
+ *
+ * Lubricated mode: three degrees of freedom q = (theta, phi, x), Lagrange's
+ * equations with the film force F and friction torque M of a cf_film acting
+ * between the pin (on the rod) and the bore (in the slider).
+ *
+ * Contact mode (hybrid model only): the pin rests on the bore at the
+ * eccentricity e* it reached when the eccentricity ratio hit eps_c, and the
+ * mechanism moves as a rigid slider–crank with guide offset d + e*_y and
+ * slider x_B - e*_x under Eksergian's equation.  Switching is by located
+ * events: eps = eps_c going up (to contact), and the film at e* with zero
+ * squeeze pushing the pin off the wall harder than the joint load presses
+ * it on (back to lubricated).  Velocities map into contact by conserving the
+ * generalized momentum along the contact motion (a plastic impact); the
+ * kinetic energy lost is reported.
+ *
+ * A cf_joint owns its film and integrator workspace; it references the
+ * drive's and load's tables, which must outlive it.  Not shared between
+ * threads.
+ */
+#ifndef CRANKFILM_JOINT_H
+#define CRANKFILM_JOINT_H
+
+#include "crankfilm/film.h"
+#include "crankfilm/ideal.h"
+#include "crankfilm/kinematics.h"
+#include "crankfilm/mechanism.h"
+#include "crankfilm/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+    CF_JOINT_LUBRICATED,   /* 3 DOF throughout; stops if the pin touches */
+    CF_JOINT_HYBRID        /* lubricated below eps_c, contact above */
+} cf_joint_model;
+
+const char *cf_joint_model_name(cf_joint_model model);
+
+typedef enum { CF_MODE_LUBRICATED = 0, CF_MODE_CONTACT = 1 } cf_joint_mode;
+
+typedef struct {
+    cf_joint_model model;
+    double critical_eccentricity;   /* eps_c, hybrid switching, in (0, 1) */
+    double initial_eccentricity[2]; /* pin in its bore at t = 0 [m]; e_dot(0)
+                                       follows the rigid motion at that e */
+    /* Chattering: chatter_switches switches within chatter_angle of crank
+     * angle.  With chatter_stop the run stops there with CF_ERR_CHATTER and
+     * its cause; otherwise the episode is reported (switch log, stats) and
+     * the pin is held in contact for chatter_angle of crank angle before a
+     * return is allowed again. */
+    int chatter_switches;
+    double chatter_angle;           /* [rad] */
+    int chatter_stop;
+} cf_joint_options;
+
+/* Hybrid, eps_c = 0.9, pin centred, 8 switches within 1 degree, hold. */
+void cf_joint_options_default(cf_joint_options *options);
+
+/* One output row (MODEL.md §7). */
+typedef struct {
+    double t;
+    cf_joint_mode mode;
+    double theta, omega, alpha;       /* crank */
+    double phi, phi_dot, phi_ddot;    /* rod */
+    double x, x_dot, x_ddot;          /* slider (bore centre) */
+    double e[2], e_dot[2];            /* pin centre minus bore centre [m, m/s] */
+    double eccentricity_ratio, attitude;   /* eps, psi = atan2(e_y, e_x) */
+    double h_min, h_min_angle, p_max, p_max_angle;
+    double film_force[2];             /* film on the pin [N] (contact: 0) */
+    double film_torque;               /* film on the pin [N m] */
+    double contact_force[2];          /* bore on the pin in contact mode [N] */
+    double friction_power;            /* -(F.e_dot + M phi_dot) >= 0 [W] */
+    double drive_torque, load_force;
+    double reaction_o[2], reaction_a[2], reaction_b[2], guide_normal;
+    double kinetic, potential;
+    /* Work since t = 0 [J]: drive, crank damping (lost), slider load, film
+     * (dissipated), and kinetic energy lost at switches.  Balance:
+     * (T + V) - (T + V)_0 = drive - damping + load - film - switches. */
+    double work_drive, work_damping, work_load, work_film, energy_switches;
+    /* The film's fields at this sample, valid during the callback only;
+     * NULL in contact mode or when the film keeps none. */
+    const double *pressure;
+    const double *fraction;
+    size_t n_alpha, n_z;
+} cf_joint_sample;
+
+typedef struct {
+    double t, theta;                  /* where */
+    cf_joint_mode to;                 /* the mode entered */
+    double eccentricity_ratio;
+    double load;                      /* joint load pressing the pin on the wall [N]
+                                         (to lubricated: the film's push, same units) */
+    double film_push;                 /* film force pushing the pin off the wall [N] */
+    double energy_lost;               /* kinetic energy lost [J] (>= 0 for a plastic impact) */
+    double velocity_before[3];        /* (omega, phi_dot, x_dot) just before */
+    double velocity_after[3];         /* and just after */
+    double e[2];                      /* eccentricity at the switch [m] */
+    int chatter;                      /* this switch completed a chattering episode */
+} cf_switch_event;
+
+typedef int (*cf_joint_sample_fn)(const cf_joint_sample *sample, void *user);
+typedef int (*cf_switch_fn)(const cf_switch_event *event, void *user);
+
+typedef struct {
+    cf_run_stats integrator;          /* summed over all mode segments */
+    long film_solves;
+    long switches;
+    long chatter_episodes;
+    double time_in_contact;           /* [s] */
+} cf_joint_stats;
+
+typedef struct cf_joint cf_joint;
+
+/* Validates and creates the model; film_type/film_options choose the film.
+ * The clearance joint takes the bearing's clearance from `bearing`. */
+cf_status cf_joint_create(const cf_mechanism *mechanism, const cf_drive *drive,
+                          const cf_load *load, const cf_bearing *bearing,
+                          const cf_film_type *film_type,
+                          const cf_film_options *film_options,
+                          const cf_joint_options *options, cf_joint **joint,
+                          cf_error *err);
+void cf_joint_free(cf_joint *joint);
+const cf_film *cf_joint_film(const cf_joint *joint);
+
+/* Integrates from t = 0 (CVODES BDF, dense Newton), emitting samples on the
+ * output grid and every switch as it happens.  On failure or interruption
+ * the samples and switches emitted so far stand, `end` says where the run
+ * stopped, err why. */
+cf_status cf_joint_run(cf_joint *joint, const cf_run_options *options,
+                       cf_joint_sample_fn on_sample, void *sample_user,
+                       cf_switch_fn on_switch, void *switch_user,
+                       cf_monitor_fn monitor, void *monitor_user,
+                       cf_joint_stats *stats, cf_run_end *end, cf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

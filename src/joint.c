@@ -1,0 +1,322 @@
+/*
+ * The slider–crank with clearance at the rod–slider joint: model object and
+ * the equations of each mode (joint.h, MODEL.md §3, §5).
+ *
+ * Lubricated mode (Lagrange, q = (theta, phi, x)):
+ *
+ *     M11 theta'' + M12 phi'' + m2 r a2 sin(theta - phi) phi'^2   = Q_theta
+ *     M12 theta'' + M22 phi'' - m2 r a2 sin(theta - phi) theta'^2 = Q_phi
+ *     m3 x''                                                      = Q_x
+ *
+ * with the film force F and torque M on the pin entering Q through the
+ * pin's virtual displacements, and Q_x = F_s - F_x + m3 g_x (the slider's
+ * weight along the guide, which MODEL.md §3 omits; see docs/model.md).
+ * Reactions follow from Newton–Euler with the film as the joint force:
+ * the rod acts on the slider with -F.
+ *
+ * Contact mode: the rigid mechanism of ideal.c with the pin at e*.
+ */
+#include "joint_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *cf_joint_model_name(cf_joint_model model)
+{
+    switch (model) {
+    case CF_JOINT_LUBRICATED: return "lubricated";
+    case CF_JOINT_HYBRID: return "hybrid";
+    }
+    return "unknown";
+}
+
+void cf_joint_options_default(cf_joint_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->model = CF_JOINT_HYBRID;
+    o->critical_eccentricity = 0.9;
+    o->chatter_switches = 8;
+    o->chatter_angle = CF_PI / 180.0;
+    o->chatter_stop = 0;
+}
+
+static cf_status check_options(const cf_joint_options *o, const cf_bearing *b, cf_error *err)
+{
+    if (o->model != CF_JOINT_LUBRICATED && o->model != CF_JOINT_HYBRID)
+        return cf_error_set(err, CF_ERR_INVALID, "unknown joint model %d", (int)o->model);
+    if (!(o->critical_eccentricity > 0.0 && o->critical_eccentricity < 1.0))
+        return cf_error_set(err, CF_ERR_INVALID, "critical_eccentricity = %.17g: "
+                            "expected a ratio between 0 and 1", o->critical_eccentricity);
+    double e0 = hypot(o->initial_eccentricity[0], o->initial_eccentricity[1]) / b->clearance;
+    double limit = o->model == CF_JOINT_HYBRID ? o->critical_eccentricity : 1.0;
+    if (!(e0 < limit))
+        return cf_error_set(err, CF_ERR_INVALID, "initial eccentricity ratio %.9g: "
+                            "expected below %.9g (%s joint)", e0, limit,
+                            cf_joint_model_name(o->model));
+    if (o->chatter_switches < 2)
+        return cf_error_set(err, CF_ERR_INVALID, "chatter_switches = %d: expected at "
+                            "least 2", o->chatter_switches);
+    if (!(isfinite(o->chatter_angle) && o->chatter_angle > 0.0))
+        return cf_error_set(err, CF_ERR_INVALID, "chatter_angle = %.17g rad: expected "
+                            "a positive angle", o->chatter_angle);
+    return CF_OK;
+}
+
+cf_status cf_joint_create(const cf_mechanism *mechanism, const cf_drive *drive,
+                          const cf_load *load, const cf_bearing *bearing,
+                          const cf_film_type *film_type, const cf_film_options *film_options,
+                          const cf_joint_options *options, cf_joint **joint, cf_error *err)
+{
+    *joint = NULL;
+    cf_status status = cf_bearing_check(bearing, err);
+    if (status == CF_OK)
+        status = check_options(options, bearing, err);
+    if (status != CF_OK)
+        return status;
+    cf_joint *j = calloc(1, sizeof *j);
+    if (!j)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory creating the joint model");
+    j->mechanism = *mechanism;
+    j->drive = *drive;
+    j->load = *load;
+    j->bearing = *bearing;
+    j->options = *options;
+    status = cf_ideal_create(mechanism, drive, load, &j->rigid, err);
+    if (status == CF_OK)
+        status = cf_ideal_set_pin_eccentricity(j->rigid, options->initial_eccentricity, err);
+    if (status == CF_OK)
+        status = cf_film_create(film_type, bearing, film_options, &j->film, err);
+    if (status != CF_OK) {
+        cf_joint_free(j);
+        return status;
+    }
+    *joint = j;
+    return CF_OK;
+}
+
+void cf_joint_free(cf_joint *joint)
+{
+    if (!joint)
+        return;
+    cf_film_free(joint->film);
+    cf_ideal_free(joint->rigid);
+    free(joint);
+}
+
+const cf_film *cf_joint_film(const cf_joint *joint) { return joint->film; }
+
+cf_status cf_joint_speed(const cf_joint *j, double t, const double *y, double *omega,
+                         double *alpha, cf_error *err)
+{
+    if (cf_drive_is_prescribed(&j->drive)) {
+        double theta;
+        return cf_ideal_prescribed(j->rigid, t, &theta, omega, alpha, err);
+    }
+    *omega = y[1];
+    *alpha = NAN;   /* from the equations of motion */
+    return CF_OK;
+}
+
+static void attach_fields(cf_joint *j, cf_joint_sample *s)
+{
+    const double *p = NULL, *f = NULL;
+    size_t na = 0, nz = 0;
+    if (cf_film_fields(j->film, &p, &f, &na, &nz) == CF_OK) {
+        s->pressure = p;
+        s->fraction = f;
+        s->n_alpha = na;
+        s->n_z = nz;
+    }
+}
+
+cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
+                                   cf_joint_sample *s, cf_error *err)
+{
+    const cf_mechanism *m = &j->mechanism;
+    const double r = m->crank_length, l = m->rod_length, d = m->offset;
+    const double a1 = m->crank_cg, a2 = m->rod_cg;
+    const double m1 = m->crank_mass, m2 = m->rod_mass, m3 = m->slider_mass;
+    const double *g = m->gravity;
+    double omega, alpha_p;
+    cf_status status = cf_joint_speed(j, t, y, &omega, &alpha_p, err);
+    if (status != CF_OK)
+        return status;
+    const double theta = y[0], phi = y[2], phi_dot = y[3], x = y[4], x_dot = y[5];
+    for (int i = 0; i < LUB_STATES; ++i)
+        if (!isfinite(y[i]))
+            return cf_error_set(err, CF_ERR_NONFINITE, "the state is not finite at t = "
+                                "%.9g s", t);
+    const double st = sin(theta), ct = cos(theta), sp = sin(phi), cp = cos(phi);
+
+    memset(s, 0, sizeof *s);
+    s->t = t;
+    s->mode = CF_MODE_LUBRICATED;
+    /* Pin centre P on the rod, bore centre S = (x, d) in the slider. */
+    s->e[0] = r * ct + l * cp - x;
+    s->e[1] = r * st + l * sp - d;
+    s->e_dot[0] = -r * st * omega - l * sp * phi_dot - x_dot;
+    s->e_dot[1] = r * ct * omega + l * cp * phi_dot;
+
+    cf_film_input in = {.e = {s->e[0], s->e[1]}, .e_dot = {s->e_dot[0], s->e_dot[1]},
+                        .journal_speed = phi_dot,
+                        .dt = fmax(0.0, t - j->film_accepted_t)};
+    status = cf_film_solve(j->film, &in, &j->film_result, err);
+    if (status != CF_OK)
+        return status;
+    if (!j->film_result.converged)
+        return cf_error_set(err, CF_ERR_FILM, "the %s film's cavitation iteration did not "
+                            "converge in %ld iterations at t = %.9g s (eccentricity ratio "
+                            "%.6g)", cf_film_name(j->film), j->film_result.iterations, t,
+                            hypot(s->e[0], s->e[1]) / j->bearing.clearance);
+    const cf_film_result *fr = &j->film_result;
+    const double fx = fr->force[0], fy = fr->force[1], torque = fr->torque;
+
+    double load = cf_load_force(&j->load, m, theta, x, x_dot);
+    double m11 = m->crank_inertia + m1 * a1 * a1 + m->flywheel_inertia + m2 * r * r;
+    double m12 = m2 * r * a2 * cos(theta - phi);
+    double m22 = m->rod_inertia + m2 * a2 * a2;
+    double coupling = m2 * r * a2 * sin(theta - phi);
+    double q_theta = -m->crank_damping * omega + r * (-fx * st + fy * ct) +
+                     (m1 * a1 + m2 * r) * (-g[0] * st + g[1] * ct);
+    double q_phi = l * (-fx * sp + fy * cp) + torque + m2 * a2 * (-g[0] * sp + g[1] * cp);
+    double q_x = load - fx + m3 * g[0];
+
+    double alpha, phi_ddot, drive;
+    if (cf_drive_is_prescribed(&j->drive)) {
+        alpha = alpha_p;
+        phi_ddot = (q_phi + coupling * omega * omega - m12 * alpha) / m22;
+        drive = m11 * alpha + m12 * phi_ddot + coupling * phi_dot * phi_dot - q_theta;
+    } else {
+        drive = cf_ideal_drive_torque(j->rigid, t, theta, omega);
+        double b1 = drive + q_theta - coupling * phi_dot * phi_dot;
+        double b2 = q_phi + coupling * omega * omega;
+        double det = m11 * m22 - m12 * m12;
+        alpha = (b1 * m22 - m12 * b2) / det;
+        phi_ddot = (m11 * b2 - m12 * b1) / det;
+    }
+    double x_ddot = q_x / m3;
+
+    s->theta = theta;
+    s->omega = omega;
+    s->alpha = alpha;
+    s->phi = phi;
+    s->phi_dot = phi_dot;
+    s->phi_ddot = phi_ddot;
+    s->x = x;
+    s->x_dot = x_dot;
+    s->x_ddot = x_ddot;
+    double ratio = hypot(s->e[0], s->e[1]) / j->bearing.clearance;
+    s->eccentricity_ratio = ratio;
+    s->attitude = atan2(s->e[1], s->e[0]);
+    s->h_min = fr->h_min;
+    s->h_min_angle = fr->h_min_angle;
+    s->p_max = fr->p_max;
+    s->p_max_angle = fr->p_max_angle;
+    s->film_force[0] = fx;
+    s->film_force[1] = fy;
+    s->film_torque = torque;
+    s->friction_power = -(fx * s->e_dot[0] + fy * s->e_dot[1] + torque * phi_dot);
+    s->drive_torque = drive;
+    s->load_force = load;
+
+    /* Newton–Euler with the film as the joint force at the pin. */
+    double acc_g1[2] = {a1 * (-st * alpha - ct * omega * omega),
+                        a1 * (ct * alpha - st * omega * omega)};
+    double acc_g2[2] = {r * (-st * alpha - ct * omega * omega) +
+                            a2 * (-sp * phi_ddot - cp * phi_dot * phi_dot),
+                        r * (ct * alpha - st * omega * omega) +
+                            a2 * (cp * phi_ddot - sp * phi_dot * phi_dot)};
+    s->reaction_b[0] = -fx;
+    s->reaction_b[1] = -fy;
+    s->guide_normal = fy - m3 * g[1];
+    s->reaction_a[0] = m2 * (acc_g2[0] - g[0]) - fx;
+    s->reaction_a[1] = m2 * (acc_g2[1] - g[1]) - fy;
+    s->reaction_o[0] = m1 * (acc_g1[0] - g[0]) + s->reaction_a[0];
+    s->reaction_o[1] = m1 * (acc_g1[1] - g[1]) + s->reaction_a[1];
+
+    s->kinetic = 0.5 * (m11 * omega * omega + 2.0 * m12 * omega * phi_dot +
+                        m22 * phi_dot * phi_dot + m3 * x_dot * x_dot);
+    double g1[2] = {a1 * ct, a1 * st};
+    double g2[2] = {r * ct + a2 * cp, r * st + a2 * sp};
+    s->potential = -(g[0] * (m1 * g1[0] + m2 * g2[0] + m3 * x) +
+                     g[1] * (m1 * g1[1] + m2 * g2[1] + m3 * d));
+    attach_fields(j, s);
+    return CF_OK;
+}
+
+cf_status cf_joint_eval_contact(cf_joint *j, double t, const double *y, cf_joint_sample *s,
+                                cf_error *err)
+{
+    double omega, alpha_p;
+    cf_status status = cf_joint_speed(j, t, y, &omega, &alpha_p, err);
+    if (status != CF_OK)
+        return status;
+    if (!(isfinite(y[0]) && isfinite(omega)))
+        return cf_error_set(err, CF_ERR_NONFINITE, "the state is not finite at t = %.9g s",
+                            t);
+    cf_ideal_sample is;
+    status = cf_ideal_evaluate(j->rigid, t, y[0], omega, &is, err);
+    if (status != CF_OK)
+        return status;
+    const cf_kinematics *k = &is.kin;
+    const double c = j->bearing.clearance;
+    memset(s, 0, sizeof *s);
+    s->t = t;
+    s->mode = CF_MODE_CONTACT;
+    s->theta = k->theta;
+    s->omega = k->omega;
+    s->alpha = k->alpha;
+    s->phi = k->phi;
+    s->phi_dot = k->phi_dot;
+    s->phi_ddot = k->phi_ddot;
+    s->x = k->x;
+    s->x_dot = k->x_dot;
+    s->x_ddot = k->x_ddot;
+    s->e[0] = j->contact_e[0];
+    s->e[1] = j->contact_e[1];
+    double ratio = hypot(s->e[0], s->e[1]) / c;
+    s->eccentricity_ratio = ratio;
+    s->attitude = atan2(s->e[1], s->e[0]);
+    s->h_min = c * (1.0 - ratio);
+    s->h_min_angle = s->attitude;
+    /* The bore holds the pin: it pushes back what the rod presses in. */
+    s->contact_force[0] = -is.reaction_b[0];
+    s->contact_force[1] = -is.reaction_b[1];
+    s->drive_torque = is.drive_torque;
+    s->load_force = is.load_force;
+    memcpy(s->reaction_o, is.reaction_o, sizeof s->reaction_o);
+    memcpy(s->reaction_a, is.reaction_a, sizeof s->reaction_a);
+    memcpy(s->reaction_b, is.reaction_b, sizeof s->reaction_b);
+    s->guide_normal = is.guide_normal;
+    s->kinetic = is.kinetic;
+    s->potential = is.potential;
+    return CF_OK;
+}
+
+cf_status cf_joint_contact_balance(cf_joint *j, double t, const cf_joint_sample *s,
+                                   double *film_push, double *load, double *separation,
+                                   cf_error *err)
+{
+    const cf_mechanism *m = &j->mechanism;
+    double r = hypot(s->e[0], s->e[1]);
+    double n[2] = {s->e[0] / r, s->e[1] / r};
+    /* The lubricated model at the contact state: e_dot = 0, the film at e*
+     * with the rod's speed as journal speed. */
+    const double y[LUB_STATES] = {s->theta, s->omega, s->phi, s->phi_dot, s->x, s->x_dot};
+    cf_joint_sample lub;
+    cf_status status = cf_joint_eval_lubricated(j, t, y, &lub, err);
+    if (status != CF_OK)
+        return status;
+    *film_push = -(lub.film_force[0] * n[0] + lub.film_force[1] * n[1]);
+    /* The rod presses the slider through the pin along n. */
+    *load = s->reaction_b[0] * n[0] + s->reaction_b[1] * n[1];
+    /* e_ddot = P_ddot - S_ddot with the lubricated accelerations. */
+    const double rc = m->crank_length, l = m->rod_length;
+    double st = sin(lub.theta), ct = cos(lub.theta), sp = sin(lub.phi), cp = cos(lub.phi);
+    double w2 = lub.omega * lub.omega, p2 = lub.phi_dot * lub.phi_dot;
+    double ex = rc * (-st * lub.alpha - ct * w2) + l * (-sp * lub.phi_ddot - cp * p2) - lub.x_ddot;
+    double ey = rc * (ct * lub.alpha - st * w2) + l * (cp * lub.phi_ddot - sp * p2);
+    *separation = -(n[0] * ex + n[1] * ey);
+    return CF_OK;
+}

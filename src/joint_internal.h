@@ -1,0 +1,53 @@
+/*
+ * The clearance joint's model object and its per-mode evaluations
+ * (private: joint.c, joint_run.c).
+ */
+#ifndef CRANKFILM_JOINT_INTERNAL_H
+#define CRANKFILM_JOINT_INTERNAL_H
+
+#include "crankfilm/joint.h"
+
+/* Lubricated state y = (theta, omega, phi, phi_dot, x, x_dot); contact
+ * state y = (theta, omega).  For a prescribed drive omega is carried but
+ * the prescribed speed is used (omega' = alpha(t) keeps them together). */
+enum { LUB_STATES = 6, CONTACT_STATES = 2 };
+
+/* Work quadratures, both modes. */
+enum { QUAD_DRIVE, QUAD_DAMPING, QUAD_LOAD, QUAD_FILM, QUAD_COUNT };
+
+struct cf_joint {
+    cf_mechanism mechanism;
+    cf_drive drive;
+    cf_load load;
+    cf_bearing bearing;
+    cf_joint_options options;
+    cf_film *film;
+    cf_ideal *rigid;            /* prescribed motion; contact mode (pin at e*) */
+    double contact_e[2];        /* e* of the current contact */
+    double film_accepted_t;     /* time of the film's accepted state */
+    cf_film_result film_result; /* of the last solve */
+};
+
+/* Everything at a lubricated state; solves the film (dt from the accepted
+ * state).  Fields are attached to the sample when the film keeps them. */
+cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
+                                   cf_joint_sample *s, cf_error *err);
+
+/* Everything at a contact state (pin at j->contact_e). */
+cf_status cf_joint_eval_contact(cf_joint *j, double t, const double *y,
+                                cf_joint_sample *s, cf_error *err);
+
+/* At a contact state: the film's push off the wall and the joint load
+ * pressing the pin on it (normal components, film at e* with zero squeeze
+ * velocity), and the separation: the acceleration of the pin away from the
+ * wall, -n . e_ddot, if the film alone held it (the lubricated equations at
+ * the contact state).  The pin leaves when the separation turns positive. */
+cf_status cf_joint_contact_balance(cf_joint *j, double t, const cf_joint_sample *s,
+                                   double *film_push, double *load, double *separation,
+                                   cf_error *err);
+
+/* Crank speed: the state's, or the prescribed one at t. */
+cf_status cf_joint_speed(const cf_joint *j, double t, const double *y, double *omega,
+                         double *alpha, cf_error *err);
+
+#endif

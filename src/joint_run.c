@@ -1,0 +1,688 @@
+/*
+ * Time integration of the clearance joint, lubricated and hybrid
+ * (joint.h, MODEL.md §5).
+ *
+ * One CVODES instance per mode (6 states lubricated, 2 in contact), each
+ * re-initialized at the switches; the work integrals are quadratures
+ * carried across.  Events located by CVODE's root finding:
+ *   lubricated  eps - eps_c (hybrid) or eps - 0.999 (lubricated-only: the
+ *               pin touches, the run stops), theta - theta_end, omega;
+ *   contact     film push - joint load, theta - theta_end, omega.
+ * A crossing CVODE cannot see (a function already past zero when a mode
+ * starts, e.g. eps creeping above eps_c right after a return from contact)
+ * is caught by checking eps at every step and locating it by bisection on
+ * CVODE's interpolant.
+ *
+ * Switch to contact: a plastic impact.  The velocities map onto the contact
+ * motion q = q(theta) by conserving the generalized momentum along it,
+ *     omega+ = J^T M qdot- / (J^T M J),   J = dq/dtheta,
+ * for a free crank; a prescribed crank keeps its speed and the drive
+ * supplies the impulse Lambda.  Solving M (qdot+ - qdot-) = Lambda e_theta +
+ * G^T lambda (G = de/dq) for the impulses gives the energy lost,
+ * -1/2 e_dot- . lambda, and the drive's impulsive work omega+ Lambda, both
+ * entered in the energy account.
+ *
+ * Films with memory (JFO) are advanced by one accepting solve at the end of
+ * every accepted step; trial solves inside a step start from the state
+ * accepted at its beginning.
+ */
+#include "joint_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "integrator.h"
+
+#define LUBRICATED_LIMIT 0.999   /* lubricated-only runs stop here */
+
+typedef struct {
+    cf_joint *j;
+    const cf_run_options *options;
+    int hybrid;
+    double theta0, theta_end, eps_limit;
+    /* The eccentricity event of the current lubricated segment: eps_limit,
+     * or a hair above the eccentricity a return from contact started at
+     * (the entry event locates e* only to tolerance, and a segment must not
+     * start on its own event: CVODE would see the integrator's noise as a
+     * crossing). */
+    double eps_threshold;
+    /* Overshoots of the threshold smaller than this are the integrator's
+     * error, not a missed crossing. */
+    double eps_margin;
+    double hold_until;         /* no return from contact before this crank angle */
+    int ends_by_angle;         /* the end root applies */
+    int counts_angle;          /* the stall root applies */
+    cf_error failure;          /* why the last right-hand side failed */
+} driver;
+
+enum { ROOT_MODE, ROOT_END, ROOT_STOP, ROOT_COUNT };
+
+static int note_failure(driver *d, const cf_error *err)
+{
+    d->failure = *err;
+    return 1;   /* recoverable: CVODE tries a smaller step */
+}
+
+static int lub_rhs(double t, N_Vector yv, N_Vector ydotv, void *user)
+{
+    driver *d = user;
+    double *y = N_VGetArrayPointer(yv), *ydot = N_VGetArrayPointer(ydotv);
+    cf_joint_sample s;
+    cf_error err;
+    if (cf_joint_eval_lubricated(d->j, t, y, &s, &err) != CF_OK)
+        return note_failure(d, &err);
+    const double v[LUB_STATES] = {s.omega, s.alpha, s.phi_dot, s.phi_ddot, s.x_dot, s.x_ddot};
+    for (int i = 0; i < LUB_STATES; ++i) {
+        if (!isfinite(v[i]))
+            return 1;
+        ydot[i] = v[i];
+    }
+    return 0;
+}
+
+static int lub_quad(double t, N_Vector yv, N_Vector qv, void *user)
+{
+    driver *d = user;
+    double *y = N_VGetArrayPointer(yv), *q = N_VGetArrayPointer(qv);
+    cf_joint_sample s;
+    cf_error err;
+    if (cf_joint_eval_lubricated(d->j, t, y, &s, &err) != CF_OK)
+        return note_failure(d, &err);
+    q[QUAD_DRIVE] = s.drive_torque * s.omega;
+    q[QUAD_DAMPING] = d->j->mechanism.crank_damping * s.omega * s.omega;
+    q[QUAD_LOAD] = s.load_force * s.x_dot;
+    q[QUAD_FILM] = s.friction_power;
+    return 0;
+}
+
+static int lub_roots(double t, N_Vector yv, double *g, void *user)
+{
+    driver *d = user;
+    double *y = N_VGetArrayPointer(yv);
+    cf_joint_sample s;
+    cf_error err;
+    if (cf_joint_eval_lubricated(d->j, t, y, &s, &err) != CF_OK)
+        return note_failure(d, &err);
+    g[ROOT_MODE] = s.eccentricity_ratio - d->eps_threshold;
+    g[ROOT_END] = d->ends_by_angle ? s.theta - d->theta_end : -1.0;
+    g[ROOT_STOP] = d->counts_angle ? s.omega : 1.0;
+    return 0;
+}
+
+/* Back to lubricated when both hold: the film at e* pushes the pin off the
+ * wall harder than the joint load presses it on (MODEL.md §5), and the pin,
+ * released into the film, would accelerate away from the wall.  The second
+ * condition is needed because the contact mode holds the pin tangentially
+ * too: where the film's tangential force differs from that constraint's,
+ * a pin released on the first condition alone can be driven straight back
+ * into the wall, and the joint would chatter.  The separation acceleration
+ * is weighted by the slider's mass to compare it as a force; the root is
+ * where the smaller of the two turns positive. */
+static double return_criterion(const cf_joint *j, double push, double load,
+                               double separation)
+{
+    return fmin(push - load, j->mechanism.slider_mass * separation);
+}
+
+static int contact_rhs(double t, N_Vector yv, N_Vector ydotv, void *user)
+{
+    driver *d = user;
+    double *y = N_VGetArrayPointer(yv), *ydot = N_VGetArrayPointer(ydotv);
+    cf_joint_sample s;
+    cf_error err;
+    if (cf_joint_eval_contact(d->j, t, y, &s, &err) != CF_OK)
+        return note_failure(d, &err);
+    if (!isfinite(s.alpha))
+        return 1;
+    ydot[0] = s.omega;
+    ydot[1] = s.alpha;
+    return 0;
+}
+
+static int contact_quad(double t, N_Vector yv, N_Vector qv, void *user)
+{
+    driver *d = user;
+    double *y = N_VGetArrayPointer(yv), *q = N_VGetArrayPointer(qv);
+    cf_joint_sample s;
+    cf_error err;
+    if (cf_joint_eval_contact(d->j, t, y, &s, &err) != CF_OK)
+        return note_failure(d, &err);
+    q[QUAD_DRIVE] = s.drive_torque * s.omega;
+    q[QUAD_DAMPING] = d->j->mechanism.crank_damping * s.omega * s.omega;
+    q[QUAD_LOAD] = s.load_force * s.x_dot;
+    q[QUAD_FILM] = 0.0;
+    return 0;
+}
+
+static int contact_roots(double t, N_Vector yv, double *g, void *user)
+{
+    driver *d = user;
+    double *y = N_VGetArrayPointer(yv);
+    cf_joint_sample s;
+    cf_error err;
+    double push, load, separation;
+    if (cf_joint_eval_contact(d->j, t, y, &s, &err) != CF_OK ||
+        cf_joint_contact_balance(d->j, t, &s, &push, &load, &separation, &err) != CF_OK)
+        return note_failure(d, &err);
+    /* While a chattering pin is held, the return function is a negative
+     * constant; its jump at the end of the hold is located like a root. */
+    g[ROOT_MODE] = s.theta < d->hold_until ? -1.0
+                                           : return_criterion(d->j, push, load, separation);
+    g[ROOT_END] = d->ends_by_angle ? s.theta - d->theta_end : -1.0;
+    g[ROOT_STOP] = d->counts_angle ? s.omega : 1.0;
+    return 0;
+}
+
+/* --------------------------------------------------------------- switches */
+
+/* Lubricated -> contact at (t, y): fills the contact state, the impulsive
+ * drive work and the energy lost. */
+static cf_status to_contact(driver *d, double t, const double *y, double *y_contact,
+                            double *drive_work, double *separation, cf_switch_event *ev,
+                            cf_error *err)
+{
+    cf_joint *j = d->j;
+    const cf_mechanism *m = &j->mechanism;
+    cf_joint_sample s;
+    cf_status status = cf_joint_eval_lubricated(j, t, y, &s, err);
+    if (status != CF_OK)
+        return status;
+    status = cf_ideal_set_pin_eccentricity(j->rigid, s.e, err);
+    if (status != CF_OK)
+        return status;
+    j->contact_e[0] = s.e[0];
+    j->contact_e[1] = s.e[1];
+
+    cf_kinematics k;
+    status = cf_kinematics_eval(m, m->offset + s.e[1], s.e[0], s.theta, 0.0, 0.0, &k, err);
+    if (status != CF_OK)
+        return status;
+    const double r = m->crank_length, l = m->rod_length, a2 = m->rod_cg;
+    double mass[3][3] = {{m->crank_inertia + m->crank_mass * m->crank_cg * m->crank_cg +
+                              m->flywheel_inertia + m->rod_mass * r * r,
+                          m->rod_mass * r * a2 * cos(s.theta - s.phi), 0.0},
+                         {0.0, m->rod_inertia + m->rod_mass * a2 * a2, 0.0},
+                         {0.0, 0.0, m->slider_mass}};
+    mass[1][0] = mass[0][1];
+    const double qdot_minus[3] = {s.omega, s.phi_dot, s.x_dot};
+    const double jac[3] = {1.0, k.phi_d1, k.x_d1};
+    double momentum = 0.0, inertia = 0.0;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            momentum += jac[a] * mass[a][b] * qdot_minus[b];
+            inertia += jac[a] * mass[a][b] * jac[b];
+        }
+    double omega_plus = momentum / inertia, alpha_p;
+    if (cf_drive_is_prescribed(&j->drive)) {
+        status = cf_joint_speed(j, t, y, &omega_plus, &alpha_p, err);
+        if (status != CF_OK)
+            return status;
+    }
+    double jump[3];
+    for (int a = 0; a < 3; ++a) {
+        jump[a] = 0.0;
+        for (int b = 0; b < 3; ++b)
+            jump[a] += mass[a][b] * (jac[b] * omega_plus - qdot_minus[b]);
+    }
+    /* Impulses: M (qdot+ - qdot-) = Lambda e_theta + G^T lambda. */
+    double st = sin(s.theta), ct = cos(s.theta), sp = sin(s.phi), cp = cos(s.phi);
+    double lambda_x = -jump[2];
+    double lambda_y = (jump[1] + l * sp * lambda_x) / (l * cp);
+    double drive_impulse = jump[0] + r * st * lambda_x - r * ct * lambda_y;
+    double lost = -0.5 * (s.e_dot[0] * lambda_x + s.e_dot[1] * lambda_y);
+
+    y_contact[0] = s.theta;
+    y_contact[1] = omega_plus;
+    *drive_work = omega_plus * drive_impulse;
+    *ev = (cf_switch_event){.t = t, .theta = s.theta, .to = CF_MODE_CONTACT,
+                            .eccentricity_ratio = s.eccentricity_ratio,
+                            .energy_lost = lost,
+                            .velocity_before = {s.omega, s.phi_dot, s.x_dot},
+                            .velocity_after = {omega_plus, k.phi_d1 * omega_plus,
+                                               k.x_d1 * omega_plus},
+                            .e = {s.e[0], s.e[1]}};
+    cf_joint_sample c;
+    status = cf_joint_eval_contact(j, t, y_contact, &c, err);
+    if (status == CF_OK)
+        status = cf_joint_contact_balance(j, t, &c, &ev->film_push, &ev->load,
+                                          separation, err);
+    return status;
+}
+
+/* Contact -> lubricated at (t, y): the rigid motion, e_dot = 0. */
+static cf_status to_lubricated(driver *d, double t, const double *y, double *y_lub,
+                               cf_switch_event *ev, cf_error *err)
+{
+    cf_joint_sample c;
+    cf_status status = cf_joint_eval_contact(d->j, t, y, &c, err);
+    if (status != CF_OK)
+        return status;
+    *ev = (cf_switch_event){.t = t, .theta = c.theta, .to = CF_MODE_LUBRICATED,
+                            .eccentricity_ratio = c.eccentricity_ratio,
+                            .velocity_before = {c.omega, c.phi_dot, c.x_dot},
+                            .velocity_after = {c.omega, c.phi_dot, c.x_dot},
+                            .e = {c.e[0], c.e[1]}};
+    double separation;
+    status = cf_joint_contact_balance(d->j, t, &c, &ev->film_push, &ev->load, &separation,
+                                      err);
+    if (status != CF_OK)
+        return status;
+    const double v[LUB_STATES] = {y[0], y[1], c.phi, c.phi_dot, c.x, c.x_dot};
+    memcpy(y_lub, v, sizeof v);
+    return CF_OK;
+}
+
+/* Eccentricity ratio of a lubricated state. */
+static double ratio_of(const cf_joint *j, const double *y)
+{
+    const cf_mechanism *m = &j->mechanism;
+    double ex = m->crank_length * cos(y[0]) + m->rod_length * cos(y[2]) - y[4];
+    double ey = m->crank_length * sin(y[0]) + m->rod_length * sin(y[2]) - m->offset;
+    return hypot(ex, ey) / j->bearing.clearance;
+}
+
+/* ---------------------------------------------------------------- driver */
+
+typedef struct {
+    driver *d;
+    cf_integrator *in;
+    cf_joint_sample_fn on_sample;
+    void *user;
+    double energy_switches;
+    double last_t;
+    long samples;
+} emitter;
+
+static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
+                      const double *q, double theta_exact, cf_error *err)
+{
+    cf_joint_sample s;
+    double yy[LUB_STATES];
+    memcpy(yy, y, (size_t)(mode == CF_MODE_LUBRICATED ? LUB_STATES : CONTACT_STATES) *
+                      sizeof *yy);
+    if (isfinite(theta_exact))
+        yy[0] = theta_exact;
+    cf_status status = mode == CF_MODE_LUBRICATED
+                           ? cf_joint_eval_lubricated(e->d->j, t, yy, &s, err)
+                           : cf_joint_eval_contact(e->d->j, t, yy, &s, err);
+    if (status != CF_OK)
+        return status;
+    s.work_drive = q[QUAD_DRIVE];
+    s.work_damping = q[QUAD_DAMPING];
+    s.work_load = q[QUAD_LOAD];
+    s.work_film = q[QUAD_FILM];
+    s.energy_switches = e->energy_switches;
+    e->last_t = t;
+    ++e->samples;
+    if (e->on_sample && e->on_sample(&s, e->user))
+        return cf_error_set(err, CF_STOPPED_BY_CALLER,
+                            "the output stopped the run at t = %.9g s", t);
+    return CF_OK;
+}
+
+static cf_status emit_at(emitter *e, cf_joint_mode mode, double t, double theta_exact,
+                         cf_error *err)
+{
+    double y[LUB_STATES], q[QUAD_COUNT];
+    cf_status status = cf_integrator_interpolate(e->in, t, y, q, err);
+    return status == CF_OK ? emit(e, mode, t, y, q, theta_exact, err) : status;
+}
+
+/* Time in (a, b] where eps crosses eps_c, by bisection on the interpolant;
+ * eps(a) <= eps_c < eps(b). */
+static cf_status locate_crossing(driver *d, cf_integrator *in, double a, double b,
+                                 double *t, cf_error *err)
+{
+    double y[LUB_STATES];
+    for (int iter = 0; iter < 200 && b - a > 1e-15 * fabs(b); ++iter) {
+        double mid = 0.5 * (a + b);
+        cf_status status = cf_integrator_interpolate(in, mid, y, NULL, err);
+        if (status != CF_OK)
+            return status;
+        if (ratio_of(d->j, y) > d->eps_threshold)
+            b = mid;
+        else
+            a = mid;
+    }
+    *t = b;
+    return CF_OK;
+}
+
+static cf_status integrator_failed(driver *d, cf_integrator *in, int flag, double t,
+                                   cf_error *err)
+{
+    cf_status status = cf_integrator_failure(in, flag, "a time step", t, err);
+    if (d->failure.status != CF_OK && err) {
+        size_t used = strlen(err->message);
+        snprintf(err->message + used, sizeof err->message - used,
+                 "; the last failed evaluation: %s", d->failure.message);
+    }
+    return status;
+}
+
+typedef struct {
+    double angles[64];
+    int count;
+} switch_history;
+
+cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
+                       cf_joint_sample_fn on_sample, void *sample_user,
+                       cf_switch_fn on_switch, void *switch_user,
+                       cf_monitor_fn monitor, void *monitor_user,
+                       cf_joint_stats *stats, cf_run_end *end, cf_error *err)
+{
+    const double wall0 = cf_wall_clock(), two_pi = 2.0 * CF_PI;
+    const cf_drive *drive = &j->drive;
+    driver d = {.j = j, .options = options, .hybrid = j->options.model == CF_JOINT_HYBRID};
+    d.eps_limit = d.hybrid ? j->options.critical_eccentricity : LUBRICATED_LIMIT;
+    d.eps_threshold = d.eps_limit;
+    d.hold_until = -INFINITY;
+    d.eps_margin = fmax(10.0 * options->rtol, 10.0 * options->atol / j->bearing.clearance);
+    cf_integrator lub = {0}, contact = {0};
+    emitter e = {.d = &d, .on_sample = on_sample, .user = sample_user};
+    cf_joint_stats local = {0};
+    switch_history history = {.count = 0};
+    cf_status status = cf_run_options_check(options, err);
+
+    /* Initial state: the rigid motion with the pin at its initial e. */
+    double y[LUB_STATES] = {0}, q[QUAD_COUNT] = {0};
+    double omega0 = drive->initial_speed, alpha0;
+    if (status == CF_OK && cf_drive_is_prescribed(drive))
+        status = cf_ideal_prescribed(j->rigid, 0.0, &y[0], &omega0, &alpha0, err);
+    else
+        y[0] = drive->initial_angle;
+    y[1] = omega0;
+    if (status == CF_OK) {
+        j->contact_e[0] = j->options.initial_eccentricity[0];
+        j->contact_e[1] = j->options.initial_eccentricity[1];
+        status = cf_ideal_set_pin_eccentricity(j->rigid, j->contact_e, err);
+    }
+    if (status == CF_OK) {
+        cf_joint_sample c;
+        status = cf_joint_eval_contact(j, 0.0, y, &c, err);
+        y[2] = c.phi;
+        y[3] = c.phi_dot;
+        y[4] = c.x;
+        y[5] = c.x_dot;
+    }
+    d.theta0 = y[0];
+    d.theta_end = y[0] + options->revolutions * two_pi;
+    double theta_now = y[0];
+    int counts_angle = options->end_type == CF_END_REVOLUTIONS ||
+                       options->grid_type == CF_GRID_ANGLE;
+    if (status == CF_OK && counts_angle && !(omega0 > 0.0))
+        status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
+                              "the crank speed at t = 0 is %.9g rad/s: a run that ends "
+                              "after revolutions or samples on a crank-angle grid needs "
+                              "the crank turning forward", omega0);
+
+    /* Roots that do not apply are held at a constant (roots functions keep
+     * their number): the end root only for runs measured in revolutions,
+     * the stall root only for angle-counted runs. */
+    d.ends_by_angle = options->end_type == CF_END_REVOLUTIONS;
+    d.counts_angle = counts_angle;
+    int directions[ROOT_COUNT] = {+1, +1, -1};
+    double stop = options->end_type == CF_END_TIME ? options->end_time : INFINITY;
+    if (drive->type == CF_DRIVE_SPEED_TABLE && cf_table_last(drive->speed_table) < stop)
+        stop = cf_table_last(drive->speed_table);
+
+    cf_integrator_setup lub_setup = {
+        .n = LUB_STATES, .n_quad = QUAD_COUNT, .n_roots = ROOT_COUNT, .rhs = lub_rhs,
+        .quad_rhs = lub_quad, .roots = lub_roots, .root_directions = directions,
+        .user = &d, .rtol = options->rtol, .atol = options->atol,
+        .max_step = options->max_step};
+    cf_integrator_setup contact_setup = lub_setup;
+    contact_setup.n = CONTACT_STATES;
+    contact_setup.rhs = contact_rhs;
+    contact_setup.quad_rhs = contact_quad;
+    contact_setup.roots = contact_roots;
+
+    j->film_accepted_t = 0.0;
+    if (status == CF_OK)
+        status = cf_integrator_init(&lub, &lub_setup, 0.0, y, q, err);
+    if (status == CF_OK && isfinite(stop))
+        status = cf_integrator_stop_time(&lub, stop, err);
+    if (status == CF_OK && cf_film_has_memory(j->film)) {
+        cf_joint_sample s;   /* the film starts in its steady state */
+        status = cf_joint_eval_lubricated(j, 0.0, y, &s, err);
+        if (status == CF_OK)
+            status = cf_film_accept(j->film);
+    }
+    e.in = &lub;
+    if (status == CF_OK)
+        status = emit(&e, CF_MODE_LUBRICATED, 0.0, y, q, NAN, err);
+
+    cf_output_grid grid = {.type = options->grid_type, .step = options->grid_step,
+                           .theta0 = d.theta0, .next = 1};
+    cf_joint_mode mode = CF_MODE_LUBRICATED;
+    cf_integrator *in = &lub;
+    double t = 0.0, t_prev = 0.0, theta_prev = d.theta0, contact_since = 0.0;
+    int stepped = 0;
+    long steps_total = 0;
+
+    while (status == CF_OK) {
+        stepped = 0;
+        d.failure.status = CF_OK;
+        int flag = CVode(in->cvode, t_prev + 1.0, in->y, &t, CV_ONE_STEP);
+        if (flag < 0) {
+            status = integrator_failed(&d, in, flag, t_prev, err);
+            break;
+        }
+        stepped = 1;
+        ++steps_total;
+        theta_now = NV_Ith_S(in->y, 0);
+        int roots[ROOT_COUNT] = {0, 0, 0};
+        if (flag == CV_ROOT_RETURN)
+            CVodeGetRootInfo(in->cvode, roots);
+        int ended = roots[ROOT_END] ||
+                    (flag == CV_TSTOP_RETURN && options->end_type == CF_END_TIME &&
+                     t >= options->end_time * (1 - 1e-15));
+        int table_ran_out = flag == CV_TSTOP_RETURN && !ended;
+        int switching = roots[ROOT_MODE] != 0;
+        double t_event = t;
+        /* A crossing of eps_c that CVODE could not see. */
+        if (!switching && !ended && mode == CF_MODE_LUBRICATED &&
+            ratio_of(j, N_VGetArrayPointer(in->y)) > d.eps_threshold + d.eps_margin) {
+            status = locate_crossing(&d, in, t_prev, t, &t_event, err);
+            if (status != CF_OK)
+                break;
+            switching = 1;
+            ended = 0;
+        }
+
+        double t_k, theta_k, theta_event = theta_now;
+        if (t_event < t) {
+            double yy[LUB_STATES];
+            status = cf_integrator_interpolate(in, t_event, yy, NULL, err);
+            if (status != CF_OK)
+                break;
+            theta_event = yy[0];
+        }
+        int due;
+        while (status == CF_OK &&
+               (due = cf_output_grid_due(&grid, in, t_prev, theta_prev, t_event, theta_event,
+                                         ended, &t_k, &theta_k)) != 0) {
+            if (due < 0) {
+                status = cf_integrator_failure(in, -1, "locating an output angle", t, err);
+                break;
+            }
+            status = emit_at(&e, mode, t_k, theta_k, err);
+            ++grid.next;
+        }
+        if (status != CF_OK)
+            break;
+        if (ended) {
+            status = emit_at(&e, mode, t,
+                             options->end_type == CF_END_REVOLUTIONS ? d.theta_end : NAN, err);
+            break;
+        }
+        if (roots[ROOT_STOP]) {
+            status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
+                                  "the crank stopped turning at t = %.9g s, %.6g "
+                                  "revolutions into the run (use duration and time_step "
+                                  "to follow it back)", t, (theta_now - d.theta0) / two_pi);
+            break;
+        }
+        if (table_ran_out) {
+            status = cf_error_set(err, CF_ERR_TABLE, "the speed table ends at t = %.9g s, "
+                                  "before the run's end", t);
+            break;
+        }
+        if (switching && !d.hybrid) {
+            status = cf_error_set(err, CF_ERR_CONTACT,
+                                  "the pin reached eccentricity ratio %.4g (film %.3g%% of "
+                                  "the clearance) at t = %.9g s, crank angle %.6g deg: the "
+                                  "lubricated model cannot follow it into contact (use "
+                                  "[joint] model = hybrid)", d.eps_limit,
+                                  100.0 * (1.0 - d.eps_limit), t,
+                                  fmod(theta_now, two_pi) * 180.0 / CF_PI);
+            break;
+        }
+        if (switching) {
+            /* Up to 2 switches now: into contact, and straight back out if the
+             * film at e* already pushes harder than the load (an impact). */
+            double ys[LUB_STATES], qs[QUAD_COUNT];
+            status = cf_integrator_interpolate(in, t_event, ys, qs, err);
+            for (int pass = 0; status == CF_OK && pass < 2; ++pass) {
+                cf_switch_event ev;
+                double y_new[LUB_STATES], drive_work = 0.0, separation = 0.0;
+                cf_integrator_add_stats(in, &local.integrator);
+                if (mode == CF_MODE_LUBRICATED) {
+                    status = to_contact(&d, t_event, ys, y_new, &drive_work, &separation, &ev,
+                                        err);
+                    if (status != CF_OK)
+                        break;
+                    qs[QUAD_DRIVE] += drive_work;
+                    e.energy_switches += ev.energy_lost;
+                    if (!contact.cvode)
+                        status = cf_integrator_init(&contact, &contact_setup, t_event, y_new,
+                                                    qs, err);
+                    else
+                        status = cf_integrator_reinit(&contact, t_event, y_new, qs, err);
+                    in = e.in = &contact;
+                    mode = CF_MODE_CONTACT;
+                    contact_since = t_event;
+                } else {
+                    status = to_lubricated(&d, t_event, ys, y_new, &ev, err);
+                    /* The pin starts on the event's own boundary: a hair of
+                     * integration noise must not count as a new crossing. */
+                    d.eps_threshold = fmax(d.eps_limit, ev.eccentricity_ratio) + d.eps_margin;
+                    if (status == CF_OK)
+                        status = cf_integrator_reinit(&lub, t_event, y_new, qs, err);
+                    local.time_in_contact += t_event - contact_since;
+                    in = e.in = &lub;
+                    mode = CF_MODE_LUBRICATED;
+                }
+                if (status == CF_OK && isfinite(stop))
+                    status = cf_integrator_stop_time(in, stop, err);
+                if (status != CF_OK)
+                    break;
+                ++local.switches;
+                memcpy(ys, y_new, sizeof y_new);
+                /* Chattering: too many switches within a small crank angle. */
+                int n = j->options.chatter_switches;
+                history.angles[history.count % 64] = ev.theta;
+                ++history.count;
+                int chatters = n <= 64 && history.count >= n &&
+                               ev.theta - history.angles[(history.count - n) % 64] <
+                                   j->options.chatter_angle;
+                if (chatters && j->options.chatter_stop) {
+                    double first = history.angles[(history.count - n) % 64];
+                    status = cf_error_set(
+                        err, CF_ERR_CHATTER,
+                        "the joint switched %d times within %.3g deg of crank angle "
+                        "(t = %.9g s, %.6g revolutions in): at eccentricity ratio %.4g "
+                        "the film pushes the pin off the wall with %.4g N against a "
+                        "joint load of %.4g N, yet the pin released into the film "
+                        "returns to the wall at once (its tangential motion, held by "
+                        "the contact, takes the film's load capacity away)",
+                        n, (ev.theta - first) * 180.0 / CF_PI, t_event,
+                        (ev.theta - d.theta0) / two_pi, ev.eccentricity_ratio,
+                        ev.film_push, ev.load);
+                    break;
+                }
+                if (chatters) {
+                    d.hold_until = ev.theta + j->options.chatter_angle;
+                    history.count = 0;
+                    ++local.chatter_episodes;
+                }
+                ev.chatter = chatters;
+                if (on_switch && on_switch(&ev, switch_user)) {
+                    status = cf_error_set(err, CF_STOPPED_BY_CALLER, "the switch log "
+                                          "stopped the run at t = %.9g s", t_event);
+                    break;
+                }
+                if (mode == CF_MODE_CONTACT &&
+                    (ev.theta < d.hold_until ||
+                     !(return_criterion(j, ev.film_push, ev.load, separation) > 0.0)))
+                    break;   /* the pin stays on the wall */
+                if (mode == CF_MODE_LUBRICATED)
+                    break;
+            }
+            if (status != CF_OK)
+                break;
+            t_prev = t_event;
+            theta_prev = ys[0];
+            continue;
+        }
+        /* Once the pin is clear of the boundary, the event is eps_c again
+         * (both functions are negative here: no crossing is made or lost). */
+        if (mode == CF_MODE_LUBRICATED && d.eps_threshold > d.eps_limit &&
+            ratio_of(j, N_VGetArrayPointer(in->y)) < d.eps_limit - d.eps_margin)
+            d.eps_threshold = d.eps_limit;
+        /* Advance a film with memory to the accepted state. */
+        if (cf_film_has_memory(j->film)) {
+            cf_joint_sample s;
+            double push, load, separation;
+            const double *yy = N_VGetArrayPointer(in->y);
+            status = mode == CF_MODE_LUBRICATED
+                         ? cf_joint_eval_lubricated(j, t, yy, &s, err)
+                         : cf_joint_eval_contact(j, t, yy, &s, err);
+            if (status == CF_OK && mode == CF_MODE_CONTACT)
+                status = cf_joint_contact_balance(j, t, &s, &push, &load, &separation, err);
+            if (status == CF_OK)
+                status = cf_film_accept(j->film);
+            if (status != CF_OK)
+                break;
+            j->film_accepted_t = t;
+        }
+        if (options->max_steps > 0 && steps_total >= options->max_steps) {
+            status = cf_error_set(err, CF_ERR_INTEGRATOR, "gave up after max_steps = %ld "
+                                  "time steps at t = %.9g s", options->max_steps, t);
+            break;
+        }
+        double fraction = options->end_type == CF_END_TIME
+                              ? t / options->end_time
+                              : (theta_now - d.theta0) / (options->revolutions * two_pi);
+        if (monitor && monitor(fraction, t, theta_now, monitor_user)) {
+            status = cf_error_set(err, CF_INTERRUPTED, "interrupted at t = %.9g s, %.6g "
+                                  "revolutions into the run", t,
+                                  (theta_now - d.theta0) / two_pi);
+            break;
+        }
+        t_prev = t;
+        theta_prev = theta_now;
+    }
+
+    if (status != CF_OK && status != CF_STOPPED_BY_CALLER && stepped && e.last_t < t)
+        (void)emit_at(&e, mode, t, NAN, NULL);
+    if (mode == CF_MODE_CONTACT)
+        local.time_in_contact += (stepped ? t : t_prev) - contact_since;
+    if (end) {
+        end->t = stepped ? t : t_prev;
+        end->theta = stepped ? theta_now : theta_prev;
+        end->revolutions = (end->theta - d.theta0) / two_pi;
+    }
+    cf_integrator_add_stats(&lub, &local.integrator);
+    cf_integrator_add_stats(&contact, &local.integrator);
+    local.integrator.samples = e.samples;
+    local.integrator.wall_seconds = cf_wall_clock() - wall0;
+    local.film_solves = cf_film_solve_count(j->film);
+    if (stats)
+        *stats = local;
+    cf_integrator_free(&lub);
+    cf_integrator_free(&contact);
+    return status;
+}
