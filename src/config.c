@@ -48,13 +48,17 @@ typedef enum {
     CF_SEC_GRAVITY,
     CF_SEC_DRIVE,
     CF_SEC_LOAD,
+    CF_SEC_JOINT,
+    CF_SEC_BEARING,
+    CF_SEC_FILM,
     CF_SEC_SIMULATION,
     CF_SEC_OUTPUT,
     CF_SEC_COUNT
 } cf_section_id;
 
 static const char *const cf_section_names[CF_SEC_COUNT] = {
-    "case", "mechanism", "crank", "rod", "slider", "gravity", "drive", "load", "simulation", "output",
+    "case", "mechanism", "crank", "rod", "slider", "gravity", "drive", "load", "joint", "bearing", "film",
+    "simulation", "output",
 };
 
 typedef enum {
@@ -62,8 +66,10 @@ typedef enum {
     CF_KIND_INTEGER,    /* a whole number >= 0 */
     CF_KIND_STRING,
     CF_KIND_PATH,       /* a file name, relative to the case file's folder */
-    CF_KIND_DRIVE_TYPE,
-    CF_KIND_LOAD_TYPE
+    CF_KIND_CHOICE,     /* one word of a fixed list (cf_choices) */
+    CF_KIND_FILM_MODEL, /* a film model known to cf_film_type_by_name */
+    CF_KIND_GRID,       /* "N x M", whole numbers */
+    CF_KIND_ANGLE_LIST  /* angles separated by commas, or "none" */
 } cf_key_kind;
 
 typedef enum { CF_RANGE_ANY, CF_RANGE_POSITIVE, CF_RANGE_NONNEGATIVE } cf_key_range;
@@ -80,7 +86,12 @@ typedef enum {
     K_LOAD_TYPE, K_LOAD_FORCE, K_LOAD_TABLE, K_LOAD_PISTON_DIAMETER, K_LOAD_PISTON_AREA,
     K_LOAD_BACK_PRESSURE,
     K_REVOLUTIONS, K_DURATION, K_RTOL, K_ATOL, K_MAX_STEP, K_MAX_STEPS,
-    K_ANGLE_STEP, K_TIME_STEP,
+    K_ANGLE_STEP, K_TIME_STEP, K_FIELDS, K_SNAPSHOTS,
+    K_JOINT_MODEL, K_CRITICAL_ECCENTRICITY, K_INITIAL_ECCENTRICITY_X, K_INITIAL_ECCENTRICITY_Y,
+    K_CHATTER_SWITCHES, K_CHATTER_ANGLE,
+    K_BEARING_RADIUS, K_BEARING_LENGTH, K_BEARING_CLEARANCE, K_BEARING_VISCOSITY,
+    K_FILM_MODEL, K_FILM_CAVITATION, K_FILM_GRID, K_SUPPLY_ANGLE, K_SUPPLY_WIDTH, K_SUPPLY_AXIAL_WIDTH,
+    K_SUPPLY_PRESSURE,
     K_COUNT
 } cf_key_id;
 
@@ -113,7 +124,7 @@ static const cf_key_spec cf_keys[K_COUNT] = {
     [K_SLIDER_MASS] = {CF_SEC_SLIDER, "mass", CF_KIND_NUMBER, "kg", CF_RANGE_POSITIVE, "mass"},
     [K_GRAVITY_X] = {CF_SEC_GRAVITY, "x", CF_KIND_NUMBER, "m/s^2", CF_RANGE_ANY, "acceleration"},
     [K_GRAVITY_Y] = {CF_SEC_GRAVITY, "y", CF_KIND_NUMBER, "m/s^2", CF_RANGE_ANY, "acceleration"},
-    [K_DRIVE_TYPE] = {CF_SEC_DRIVE, "type", CF_KIND_DRIVE_TYPE, NULL, CF_RANGE_ANY, "drive type"},
+    [K_DRIVE_TYPE] = {CF_SEC_DRIVE, "type", CF_KIND_CHOICE, NULL, CF_RANGE_ANY, "drive type"},
     [K_DRIVE_INITIAL_ANGLE] = {CF_SEC_DRIVE, "initial_angle", CF_KIND_NUMBER, "rad", CF_RANGE_ANY, "angle"},
     [K_DRIVE_SPEED] = {CF_SEC_DRIVE, "speed", CF_KIND_NUMBER, "rad/s", CF_RANGE_ANY,
                        "angular velocity"},
@@ -125,7 +136,7 @@ static const cf_key_spec cf_keys[K_COUNT] = {
                       "motor gain"},
     [K_DRIVE_SYNCHRONOUS_SPEED] = {CF_SEC_DRIVE, "synchronous_speed", CF_KIND_NUMBER, "rad/s",
                                    CF_RANGE_ANY, "angular velocity"},
-    [K_LOAD_TYPE] = {CF_SEC_LOAD, "type", CF_KIND_LOAD_TYPE, NULL, CF_RANGE_ANY, "load type"},
+    [K_LOAD_TYPE] = {CF_SEC_LOAD, "type", CF_KIND_CHOICE, NULL, CF_RANGE_ANY, "load type"},
     [K_LOAD_FORCE] = {CF_SEC_LOAD, "force", CF_KIND_NUMBER, "N", CF_RANGE_ANY, "force"},
     [K_LOAD_TABLE] = {CF_SEC_LOAD, "table", CF_KIND_PATH, NULL, CF_RANGE_ANY, "table file"},
     [K_LOAD_PISTON_DIAMETER] = {CF_SEC_LOAD, "piston_diameter", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE,
@@ -144,6 +155,33 @@ static const cf_key_spec cf_keys[K_COUNT] = {
                      "whole number (0 for no limit)"},
     [K_ANGLE_STEP] = {CF_SEC_OUTPUT, "angle_step", CF_KIND_NUMBER, "rad", CF_RANGE_POSITIVE, "angle"},
     [K_TIME_STEP] = {CF_SEC_OUTPUT, "time_step", CF_KIND_NUMBER, "s", CF_RANGE_POSITIVE, "time"},
+    [K_FIELDS] = {CF_SEC_OUTPUT, "fields", CF_KIND_CHOICE, NULL, CF_RANGE_ANY, "yes or no"},
+    [K_SNAPSHOTS] = {CF_SEC_OUTPUT, "snapshots", CF_KIND_ANGLE_LIST, "rad", CF_RANGE_ANY, "crank angles"},
+    [K_JOINT_MODEL] = {CF_SEC_JOINT, "model", CF_KIND_CHOICE, NULL, CF_RANGE_ANY, "joint model"},
+    [K_CRITICAL_ECCENTRICITY] = {CF_SEC_JOINT, "critical_eccentricity", CF_KIND_NUMBER, "1", CF_RANGE_POSITIVE,
+                                 "eccentricity ratio"},
+    [K_INITIAL_ECCENTRICITY_X] = {CF_SEC_JOINT, "initial_eccentricity_x", CF_KIND_NUMBER, "m", CF_RANGE_ANY,
+                                  "length"},
+    [K_INITIAL_ECCENTRICITY_Y] = {CF_SEC_JOINT, "initial_eccentricity_y", CF_KIND_NUMBER, "m", CF_RANGE_ANY,
+                                  "length"},
+    [K_CHATTER_SWITCHES] = {CF_SEC_JOINT, "chatter_switches", CF_KIND_INTEGER, "1", CF_RANGE_NONNEGATIVE,
+                            "whole number"},
+    [K_CHATTER_ANGLE] = {CF_SEC_JOINT, "chatter_angle", CF_KIND_NUMBER, "rad", CF_RANGE_POSITIVE, "angle"},
+    [K_BEARING_RADIUS] = {CF_SEC_BEARING, "radius", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE, "length"},
+    [K_BEARING_LENGTH] = {CF_SEC_BEARING, "length", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE, "length"},
+    [K_BEARING_CLEARANCE] = {CF_SEC_BEARING, "clearance", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE, "length"},
+    [K_BEARING_VISCOSITY] = {CF_SEC_BEARING, "viscosity", CF_KIND_NUMBER, "Pa.s", CF_RANGE_POSITIVE,
+                             "dynamic viscosity"},
+    [K_FILM_MODEL] = {CF_SEC_FILM, "model", CF_KIND_FILM_MODEL, NULL, CF_RANGE_ANY, "film model"},
+    [K_FILM_CAVITATION] = {CF_SEC_FILM, "cavitation", CF_KIND_CHOICE, NULL, CF_RANGE_ANY,
+                           "cavitation condition"},
+    [K_FILM_GRID] = {CF_SEC_FILM, "grid", CF_KIND_GRID, NULL, CF_RANGE_ANY, "grid"},
+    [K_SUPPLY_ANGLE] = {CF_SEC_FILM, "supply_angle", CF_KIND_NUMBER, "rad", CF_RANGE_ANY, "angle"},
+    [K_SUPPLY_WIDTH] = {CF_SEC_FILM, "supply_width", CF_KIND_NUMBER, "rad", CF_RANGE_POSITIVE, "angle"},
+    [K_SUPPLY_AXIAL_WIDTH] = {CF_SEC_FILM, "supply_axial_width", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE,
+                              "length"},
+    [K_SUPPLY_PRESSURE] = {CF_SEC_FILM, "supply_pressure", CF_KIND_NUMBER, "Pa", CF_RANGE_NONNEGATIVE,
+                           "gauge pressure"},
 };
 
 /* [drive] type and [load] type values, in enum order. */
@@ -151,6 +189,35 @@ static const char *const cf_drive_types[] = {"speed", "speed_table", "torque", "
 static const char *const cf_load_types[] = {"none", "constant", "angle_table", "gas_angle", "gas_position"};
 #define CF_NDRIVE_TYPES (sizeof cf_drive_types / sizeof cf_drive_types[0])
 #define CF_NLOAD_TYPES (sizeof cf_load_types / sizeof cf_load_types[0])
+
+/* [joint] model: ideal, then cf_joint_model's values in enum order. */
+static const char *const cf_joint_models[] = {"ideal", "lubricated", "hybrid"};
+/* [film] cavitation, in cf_cavitation's order (cf_cavitation_name). */
+static const char *const cf_cavitations[] = {"gumbel", "reynolds", "jfo"};
+static const char *const cf_yes_no[] = {"no", "yes"};
+#define CF_COUNT_OF(a) (sizeof(a) / sizeof((a)[0]))
+
+/* The words a CF_KIND_CHOICE key takes. */
+static const char *const *cf_choices(cf_key_id key, size_t *count)
+{
+    switch (key) {
+    case K_DRIVE_TYPE: *count = CF_NDRIVE_TYPES; return cf_drive_types;
+    case K_LOAD_TYPE: *count = CF_NLOAD_TYPES; return cf_load_types;
+    case K_JOINT_MODEL: *count = CF_COUNT_OF(cf_joint_models); return cf_joint_models;
+    case K_FILM_CAVITATION: *count = CF_COUNT_OF(cf_cavitations); return cf_cavitations;
+    case K_FIELDS: *count = CF_COUNT_OF(cf_yes_no); return cf_yes_no;
+    default: *count = 0; return NULL;
+    }
+}
+
+/* Film models config knows by name, for the list in "unknown film model"
+ * messages; the ones that are built in are those cf_film_type_by_name
+ * finds. */
+static const char *const cf_film_model_names[] = {"short", "long", "fvm"};
+
+/* A film grid may not be absurd: at most this many cells (about 80 MB of
+ * doubles for one field) and 4 cells round the bearing. */
+#define CF_GRID_MAX_CELLS 10000000.0
 
 /* Which [drive] keys each drive type uses (besides type, initial_angle). */
 static int cf_drive_uses(cf_drive_type type, cf_key_id key)
@@ -192,7 +259,11 @@ typedef struct {
     int line;        /* 0: not given */
     char *text;      /* the value as written (trimmed by inih) */
     double number;   /* CF_KIND_NUMBER, CF_KIND_INTEGER: in SI */
-    int choice;      /* the type keys: index into their list */
+    int choice;      /* CF_KIND_CHOICE: index into its list */
+    const cf_film_type *film_type;        /* CF_KIND_FILM_MODEL */
+    size_t grid[2];                       /* CF_KIND_GRID */
+    double list[CF_MAX_SNAPSHOTS];        /* CF_KIND_ANGLE_LIST, in rad */
+    size_t count;
 } cf_entry;
 
 typedef struct {
@@ -307,14 +378,18 @@ static void cf_unknown_section(cf_parser *p, const char *name)
             best = cf_section_names[s];
         }
     }
-    if (best && cf_is_close(name, best, best_distance))
+    if (best && cf_is_close(name, best, best_distance)) {
         cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: unknown section [%s] (did you mean [%s]?)", p->path,
                        p->lineno, name, best);
-    else
-        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG,
-                       "%s:%d: unknown section [%s] (the sections are [case], [mechanism], [crank], [rod], "
-                       "[slider], [gravity], [drive], [load], [simulation] and [output])",
-                       p->path, p->lineno, name);
+    } else {
+        char all[256] = "";
+        size_t used = 0;
+        for (s = 0; s < CF_SEC_COUNT && used < sizeof all; ++s)
+            used += (size_t)snprintf(all + used, sizeof all - used, "%s[%s]",
+                                     s == 0 ? "" : s + 1 < CF_SEC_COUNT ? ", " : " and ", cf_section_names[s]);
+        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: unknown section [%s] (the sections are %s)", p->path,
+                       p->lineno, name, all);
+    }
 }
 
 static void cf_unknown_key(cf_parser *p, const char *name)
@@ -470,6 +545,150 @@ static char *cf_read_line(char *str, int num, void *stream)
     return str;
 }
 
+/* Reports an error about `key`'s value at its line (the first error wins). */
+static void cf_value_error(cf_parser *p, cf_key_id key, cf_status status, const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static void cf_value_error(cf_parser *p, cf_key_id key, cf_status status, const char *format, ...)
+{
+    char why[CF_ERROR_MESSAGE_SIZE];
+    cf_error local;
+    va_list ap;
+    va_start(ap, format);
+    vsnprintf(why, sizeof why, format, ap);
+    va_end(ap);
+    cf_key_error(&local, p->path, &p->entries[key], key, status, "%s", why);
+    cf_parser_fail(p, p->entries[key].line, local.status, "%s", local.message);
+}
+
+/* The film model by name.  The list of known models in the message is the
+ * names that cf_film_type_by_name finds, so a model not built in (yet) is
+ * not offered. */
+static void cf_parse_film_model(cf_parser *p, cf_key_id key, const char *value)
+{
+    char known[128] = "";
+    size_t i, used = 0;
+    p->entries[key].film_type = cf_film_type_by_name(value);
+    if (p->entries[key].film_type)
+        return;
+    for (i = 0; i < CF_COUNT_OF(cf_film_model_names); ++i)
+        if (cf_film_type_by_name(cf_film_model_names[i]) && used < sizeof known)
+            used += (size_t)snprintf(known + used, sizeof known - used, "%s%s", used ? ", " : "",
+                                     cf_film_model_names[i]);
+    cf_value_error(p, key, CF_ERR_CONFIG, "unknown film model '%s': known: %s", value, known);
+}
+
+/* "72x24", "72 x 24": n_alpha round the bearing, n_z along it. */
+static void cf_parse_grid(cf_parser *p, cf_key_id key, const char *value)
+{
+    const char *s = value;
+    char *end;
+    unsigned long n[2];
+    int k;
+    for (k = 0; k < 2; ++k) {
+        while (isspace((unsigned char)*s))
+            ++s;
+        if (!isdigit((unsigned char)*s))
+            break;
+        errno = 0;
+        n[k] = strtoul(s, &end, 10);
+        if (errno == ERANGE)
+            break;
+        s = end;
+        while (isspace((unsigned char)*s))
+            ++s;
+        if (k == 0) {
+            if (*s != 'x' && *s != 'X')
+                break;
+            ++s;
+        }
+    }
+    if (k < 2 || *s) {
+        cf_value_error(p, key, CF_ERR_CONFIG,
+                       "expected the grid as N_ALPHA x N_Z (cells round the bearing x cells along it), "
+                       "such as 72x24");
+        return;
+    }
+    if (n[0] < 4 || n[1] < 1 || (double)n[0] * (double)n[1] > CF_GRID_MAX_CELLS) {
+        cf_value_error(p, key, CF_ERR_CONFIG,
+                       "expected at least 4 cells round the bearing, at least 1 along it and at most %.0f "
+                       "cells in all",
+                       CF_GRID_MAX_CELLS);
+        return;
+    }
+    p->entries[key].grid[0] = (size_t)n[0];
+    p->entries[key].grid[1] = (size_t)n[1];
+}
+
+/* "0 deg, 90 deg, 180 deg" or "none": crank angles within a revolution. */
+static void cf_parse_angle_list(cf_parser *p, cf_key_id key, const char *value)
+{
+    cf_entry *e = &p->entries[key];
+    char *copy, *item, *next;
+    size_t i;
+
+    e->count = 0;
+    if (strcmp(value, "none") == 0)
+        return;
+    copy = strdup(value);
+    if (!copy) {
+        cf_parser_fail(p, e->line, CF_ERR_NOMEM, "%s:%d: out of memory", p->path, e->line);
+        return;
+    }
+    for (item = copy; item; item = next) {
+        char *end;
+        double angle;
+        cf_error local;
+        cf_status status;
+        next = strchr(item, ',');
+        if (next)
+            *next++ = '\0';
+        while (isspace((unsigned char)*item))
+            ++item;
+        end = item + strlen(item);
+        while (end > item && isspace((unsigned char)end[-1]))
+            *--end = '\0';
+        if (!*item) {
+            cf_value_error(p, key, CF_ERR_CONFIG,
+                           "expected crank angles separated by commas, such as '0 deg, 90 deg', or 'none'; "
+                           "angle %zu is empty",
+                           e->count + 1);
+            break;
+        }
+        if (e->count == CF_MAX_SNAPSHOTS) {
+            cf_value_error(p, key, CF_ERR_CONFIG, "expected at most %d crank angles", CF_MAX_SNAPSHOTS);
+            break;
+        }
+        status = cf_units_parse(p->units, item, "rad", &angle, &local);
+        if (status != CF_OK) {
+            cf_value_error(p, key, status == CF_ERR_INVALID ? CF_ERR_CONFIG : status, "angle %zu, '%s': %s",
+                           e->count + 1, item, local.message);
+            break;
+        }
+        /* The angle a snapshot is taken at within the last revolution. */
+        if (!(angle >= 0.0 && angle < CF_TWO_PI)) {
+            cf_value_error(p, key, CF_ERR_CONFIG,
+                           "angle %zu, '%s': expected a crank angle from 0 up to (not including) 360 deg",
+                           e->count + 1, item);
+            break;
+        }
+        /* The same angle in other units may differ in its last bits. */
+        for (i = 0; i < e->count; ++i)
+            if (fabs(e->list[i] - angle) <= 1e-12)
+                break;
+        if (i < e->count) {
+            cf_value_error(p, key, CF_ERR_CONFIG, "angle %zu, '%s', is angle %zu again", e->count + 1, item,
+                           i + 1);
+            break;
+        }
+        e->list[e->count++] = angle;
+    }
+    free(copy);
+}
+
 static void cf_parse_value(cf_parser *p, cf_key_id key, const char *value)
 {
     const cf_key_spec *spec = &cf_keys[key];
@@ -487,10 +706,18 @@ static void cf_parse_value(cf_parser *p, cf_key_id key, const char *value)
             cf_parser_fail(p, e->line, local.status, "%s", local.message);
         }
         return;
-    case CF_KIND_DRIVE_TYPE:
-    case CF_KIND_LOAD_TYPE: {
-        const char *const *names = spec->kind == CF_KIND_DRIVE_TYPE ? cf_drive_types : cf_load_types;
-        size_t count = spec->kind == CF_KIND_DRIVE_TYPE ? CF_NDRIVE_TYPES : CF_NLOAD_TYPES;
+    case CF_KIND_FILM_MODEL:
+        cf_parse_film_model(p, key, value);
+        return;
+    case CF_KIND_GRID:
+        cf_parse_grid(p, key, value);
+        return;
+    case CF_KIND_ANGLE_LIST:
+        cf_parse_angle_list(p, key, value);
+        return;
+    case CF_KIND_CHOICE: {
+        size_t count;
+        const char *const *names = cf_choices(key, &count);
         char list[256] = "";
         size_t used = 0;
         for (i = 0; i < count; ++i)
@@ -993,6 +1220,233 @@ static cf_status cf_resolve_load(cf_resolver *r)
     return CF_OK;
 }
 
+/* [joint] model, as the index of its word in cf_joint_models. */
+enum { CF_MODEL_IDEAL = 0, CF_MODEL_LUBRICATED = 1, CF_MODEL_HYBRID = 2 };
+
+static int cf_joint_uses(int model, cf_key_id key)
+{
+    switch (key) {
+    case K_JOINT_MODEL: return 1;
+    case K_INITIAL_ECCENTRICITY_X:
+    case K_INITIAL_ECCENTRICITY_Y: return model != CF_MODEL_IDEAL;
+    case K_CRITICAL_ECCENTRICITY:
+    case K_CHATTER_SWITCHES:
+    case K_CHATTER_ANGLE: return model == CF_MODEL_HYBRID;
+    default: return 0;
+    }
+}
+
+/* [film] keys by model: bit 0 of `how` says fvm, bit 1 fields = yes.  The
+ * grid is the fvm's mesh, and the grid the closed-form models tabulate
+ * their pressure on for fields.h5: without either it would do nothing. */
+static int cf_film_uses(int how, cf_key_id key)
+{
+    int fvm = how & 1, fields = (how & 2) != 0;
+    switch (key) {
+    case K_FILM_MODEL:
+    case K_FILM_CAVITATION: return 1;
+    case K_FILM_GRID: return fvm || fields;
+    case K_SUPPLY_ANGLE:
+    case K_SUPPLY_WIDTH:
+    case K_SUPPLY_AXIAL_WIDTH:
+    case K_SUPPLY_PRESSURE: return fvm;
+    default: return 0;
+    }
+}
+
+static int cf_output_uses_fields(int has_joint, cf_key_id key)
+{
+    return has_joint || (key != K_FIELDS && key != K_SNAPSHOTS);
+}
+
+/* The later line of two keys (both given). */
+static cf_key_id cf_later(const cf_resolver *r, cf_key_id a, cf_key_id b)
+{
+    if (!cf_has(r, a))
+        return b;
+    if (!cf_has(r, b))
+        return a;
+    return r->p->entries[a].line > r->p->entries[b].line ? a : b;
+}
+
+/* MODEL.md §3-§5: the clearance joint, its bearing, its film and the
+ * field output.  With model = ideal none of it may appear. */
+static cf_status cf_resolve_joint(cf_resolver *r)
+{
+    static const cf_key_id bearing_keys[] = {K_BEARING_RADIUS, K_BEARING_LENGTH, K_BEARING_CLEARANCE,
+                                             K_BEARING_VISCOSITY};
+    static const cf_key_id supply_keys[] = {K_SUPPLY_ANGLE, K_SUPPLY_WIDTH, K_SUPPLY_AXIAL_WIDTH,
+                                            K_SUPPLY_PRESSURE};
+    static const double default_snapshots[] = {0.0, 0.5 * CF_PI, CF_PI, 1.5 * CF_PI};
+    cf_case *c = r->c;
+    cf_entry *model_entry = &r->p->entries[K_JOINT_MODEL];
+    int model = cf_has(r, K_JOINT_MODEL) ? model_entry->choice : CF_MODEL_IDEAL;
+    const char *model_text = cf_joint_models[model];
+    const char *is_default = cf_has(r, K_JOINT_MODEL) ? "" : " (the default)";
+    cf_entry *film_entry = &r->p->entries[K_FILM_MODEL];
+    cf_joint_options *j = &c->joint;
+    cf_film_options *fo = &c->film;
+    cf_bearing *b = &c->bearing;
+    cf_film *film = NULL;
+    char why[128];
+    cf_error local;
+    cf_status status;
+    int unused, fvm;
+    size_t i;
+
+    c->has_joint = 0;
+    memset(j, 0, sizeof *j);
+    memset(b, 0, sizeof *b);
+    memset(fo, 0, sizeof *fo);
+    memset(&c->fields, 0, sizeof c->fields);
+    c->film_type = NULL;
+
+    unused = cf_first_unused(r, CF_SEC_JOINT, model, cf_joint_uses);
+    if (unused >= 0)
+        return cf_key_error(r->err, r->p->path, &r->p->entries[unused], (cf_key_id)unused, CF_ERR_CONFIG,
+                            "key '%s' has no effect with model = %s%s", cf_keys[unused].name, model_text,
+                            is_default);
+    if (model == CF_MODEL_IDEAL) {
+        cf_section_id sections[] = {CF_SEC_BEARING, CF_SEC_FILM};
+        for (i = 0; i < CF_COUNT_OF(sections); ++i)
+            if (r->p->section_line[sections[i]])
+                return cf_error_set(r->err, CF_ERR_CONFIG,
+                                    "%s:%d: section [%s] has no effect with [joint] model = ideal%s: set [joint] "
+                                    "model = lubricated or hybrid, or remove the section",
+                                    r->p->path, r->p->section_line[sections[i]], cf_section_names[sections[i]],
+                                    is_default);
+        unused = cf_first_unused(r, CF_SEC_OUTPUT, 0, cf_output_uses_fields);
+        if (unused >= 0)
+            return cf_key_error(r->err, r->p->path, &r->p->entries[unused], (cf_key_id)unused, CF_ERR_CONFIG,
+                                "key '%s' has no effect with [joint] model = ideal%s: the pressure field "
+                                "is the clearance joint's",
+                                cf_keys[unused].name, is_default);
+        return CF_OK;
+    }
+    c->has_joint = 1;
+    snprintf(why, sizeof why, " (needed with [joint] model = %s)", model_text);
+
+    /* [bearing] */
+    for (i = 0; i < CF_COUNT_OF(bearing_keys); ++i)
+        if ((status = cf_require(r, bearing_keys[i], why)) != CF_OK)
+            return status;
+    b->radius = cf_num(r, K_BEARING_RADIUS);
+    b->length = cf_num(r, K_BEARING_LENGTH);
+    b->clearance = cf_num(r, K_BEARING_CLEARANCE);
+    b->viscosity = cf_num(r, K_BEARING_VISCOSITY);
+    if (!(b->clearance < b->radius))
+        return cf_key_error(r->err, r->p->path, &r->p->entries[K_BEARING_CLEARANCE], K_BEARING_CLEARANCE,
+                            CF_ERR_CONFIG,
+                            "expected a radial clearance smaller than the pin's radius = %.9g m (the clearance "
+                            "is the bore radius minus the pin radius)",
+                            b->radius);
+    status = cf_bearing_check(b, &local);
+    if (status != CF_OK)
+        return cf_error_set(r->err, CF_ERR_CONFIG, "%s:%d: [bearing]: %s", r->p->path,
+                            r->p->section_line[CF_SEC_BEARING], local.message);
+
+    /* [joint] */
+    j->model = model == CF_MODEL_HYBRID ? CF_JOINT_HYBRID : CF_JOINT_LUBRICATED;
+    j->critical_eccentricity = cf_has(r, K_CRITICAL_ECCENTRICITY) ? cf_num(r, K_CRITICAL_ECCENTRICITY) : 0.9;
+    if (!(j->critical_eccentricity < 1.0))
+        return cf_key_error(r->err, r->p->path, &r->p->entries[K_CRITICAL_ECCENTRICITY], K_CRITICAL_ECCENTRICITY,
+                            CF_ERR_CONFIG, "expected an eccentricity ratio below 1 (1: the pin touches its bore)");
+    j->initial_eccentricity[0] = cf_has(r, K_INITIAL_ECCENTRICITY_X) ? cf_num(r, K_INITIAL_ECCENTRICITY_X) : 0.0;
+    j->initial_eccentricity[1] = cf_has(r, K_INITIAL_ECCENTRICITY_Y) ? cf_num(r, K_INITIAL_ECCENTRICITY_Y) : 0.0;
+    {
+        double ratio = hypot(j->initial_eccentricity[0], j->initial_eccentricity[1]) / b->clearance;
+        double limit = model == CF_MODEL_HYBRID ? j->critical_eccentricity : 1.0;
+        if (!(ratio < limit)) {
+            cf_key_id key = cf_later(r, K_INITIAL_ECCENTRICITY_X, K_INITIAL_ECCENTRICITY_Y);
+            if (model == CF_MODEL_HYBRID)
+                return cf_key_error(r->err, r->p->path, &r->p->entries[key], key, CF_ERR_CONFIG,
+                                    "the pin would start at eccentricity ratio %.9g; expected below "
+                                    "critical_eccentricity = %.9g",
+                                    ratio, limit);
+            return cf_key_error(r->err, r->p->path, &r->p->entries[key], key, CF_ERR_CONFIG,
+                                "the pin would start at eccentricity ratio %.9g; expected below 1 (at 1 it "
+                                "touches its bore)",
+                                ratio);
+        }
+    }
+    j->chatter_switches = cf_has(r, K_CHATTER_SWITCHES) ? (int)fmin(cf_num(r, K_CHATTER_SWITCHES), INT_MAX) : 8;
+    if (j->chatter_switches < 2 || (cf_has(r, K_CHATTER_SWITCHES) && cf_num(r, K_CHATTER_SWITCHES) > INT_MAX))
+        return cf_key_error(r->err, r->p->path, &r->p->entries[K_CHATTER_SWITCHES], K_CHATTER_SWITCHES,
+                            CF_ERR_CONFIG, "expected a whole number of switches from 2 to %d", INT_MAX);
+    j->chatter_angle = cf_has(r, K_CHATTER_ANGLE) ? cf_num(r, K_CHATTER_ANGLE) : CF_PI / 180.0;
+    if (model != CF_MODEL_HYBRID) {
+        /* Unused by the lubricated model; kept at the defaults so that the
+         * struct is valid for cf_joint_create whatever the model. */
+        j->critical_eccentricity = 0.9;
+        j->chatter_switches = 8;
+        j->chatter_angle = CF_PI / 180.0;
+    }
+
+    /* [output] fields, snapshots */
+    c->fields.enabled = cf_has(r, K_FIELDS) ? r->p->entries[K_FIELDS].choice : 1;
+    if (!c->fields.enabled && cf_has(r, K_SNAPSHOTS))
+        return cf_key_error(r->err, r->p->path, &r->p->entries[K_SNAPSHOTS], K_SNAPSHOTS, CF_ERR_CONFIG,
+                            "key 'snapshots' has no effect with fields = no");
+    if (c->fields.enabled) {
+        if (cf_has(r, K_SNAPSHOTS)) {
+            c->fields.n_snapshots = r->p->entries[K_SNAPSHOTS].count;
+            memcpy(c->fields.snapshots, r->p->entries[K_SNAPSHOTS].list,
+                   c->fields.n_snapshots * sizeof c->fields.snapshots[0]);
+        } else {
+            c->fields.n_snapshots = CF_COUNT_OF(default_snapshots);
+            memcpy(c->fields.snapshots, default_snapshots, sizeof default_snapshots);
+        }
+    }
+
+    /* [film] */
+    if ((status = cf_require(r, K_FILM_MODEL, " (short, long or fvm; needed with [joint] model = lubricated "
+                                              "or hybrid)")) != CF_OK)
+        return status;
+    c->film_type = film_entry->film_type;
+    fvm = strcmp(c->film_type->name, "fvm") == 0;
+    unused = cf_first_unused(r, CF_SEC_FILM, fvm | (c->fields.enabled ? 2 : 0), cf_film_uses);
+    if (unused >= 0)
+        return cf_key_error(r->err, r->p->path, &r->p->entries[unused], (cf_key_id)unused, CF_ERR_CONFIG,
+                            "key '%s' has no effect with model = %s%s", cf_keys[unused].name, film_entry->text,
+                            unused == K_FILM_GRID ? " and [output] fields = no"
+                                                  : " (an oil supply needs model = fvm)");
+    cf_film_options_default(fo);
+    fo->cavitation = cf_has(r, K_FILM_CAVITATION) ? (cf_cavitation)r->p->entries[K_FILM_CAVITATION].choice
+                                                  : CF_CAVITATION_GUMBEL;
+    if (fo->cavitation != CF_CAVITATION_GUMBEL && !fvm)
+        return cf_key_error(r->err, r->p->path, &r->p->entries[K_FILM_CAVITATION], K_FILM_CAVITATION,
+                            CF_ERR_CONFIG,
+                            "the %s model has Gümbel conditions only (cavitation = gumbel); reynolds and jfo "
+                            "need model = fvm",
+                            film_entry->text);
+    if (cf_has(r, K_FILM_GRID)) {
+        fo->n_alpha = r->p->entries[K_FILM_GRID].grid[0];
+        fo->n_z = r->p->entries[K_FILM_GRID].grid[1];
+    }
+    for (i = 0; i < CF_COUNT_OF(supply_keys); ++i)
+        if (cf_has(r, supply_keys[i]))
+            fo->supply.enabled = 1;
+    if (fo->supply.enabled) {
+        for (i = 0; i < CF_COUNT_OF(supply_keys); ++i)
+            if ((status = cf_require(r, supply_keys[i], " (an oil supply needs supply_angle, supply_width, "
+                                                        "supply_axial_width and supply_pressure)")) != CF_OK)
+                return status;
+        fo->supply.angle = cf_num(r, K_SUPPLY_ANGLE);
+        fo->supply.angular_width = cf_num(r, K_SUPPLY_WIDTH);
+        fo->supply.axial_width = cf_num(r, K_SUPPLY_AXIAL_WIDTH);
+        fo->supply.pressure = cf_num(r, K_SUPPLY_PRESSURE);
+    }
+    fo->store_fields = c->fields.enabled;
+
+    /* The film model's own checks, reported against [film] model. */
+    status = cf_film_create(c->film_type, b, fo, &film, &local);
+    cf_film_free(film);
+    if (status != CF_OK)
+        return cf_key_error(r->err, r->p->path, film_entry, K_FILM_MODEL,
+                            status == CF_ERR_NOMEM ? CF_ERR_NOMEM : CF_ERR_CONFIG, "%s", local.message);
+    return CF_OK;
+}
+
 void cf_case_free(cf_case *c)
 {
     if (!c)
@@ -1057,7 +1511,8 @@ cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out, c
     /* Mechanism first (the load needs its stroke), run options before the
      * drive (a speed table must last the run). */
     if ((status = cf_resolve_mechanism(&r)) != CF_OK || (status = cf_resolve_run(&r)) != CF_OK ||
-        (status = cf_resolve_drive(&r)) != CF_OK || (status = cf_resolve_load(&r)) != CF_OK)
+        (status = cf_resolve_drive(&r)) != CF_OK || (status = cf_resolve_load(&r)) != CF_OK ||
+        (status = cf_resolve_joint(&r)) != CF_OK)
         goto done;
     *out = c;
     c = NULL;
@@ -1498,6 +1953,38 @@ static cf_status cf_write_case(FILE *f, const void *what, cf_error *err)
         break;
     }
 
+    fprintf(f, "\n[joint]\nmodel = %s\n",
+            !c->has_joint ? "ideal" : c->joint.model == CF_JOINT_HYBRID ? "hybrid" : "lubricated");
+    if (c->has_joint) {
+        const cf_joint_options *j = &c->joint;
+        const cf_film_options *fo = &c->film;
+        const cf_bearing *b = &c->bearing;
+        int fvm = strcmp(c->film_type->name, "fvm") == 0;
+        if (j->model == CF_JOINT_HYBRID)
+            cf_put(f, "critical_eccentricity", j->critical_eccentricity, NULL);
+        cf_put(f, "initial_eccentricity_x", j->initial_eccentricity[0], "m");
+        cf_put(f, "initial_eccentricity_y", j->initial_eccentricity[1], "m");
+        if (j->model == CF_JOINT_HYBRID) {
+            fprintf(f, "chatter_switches = %d\n", j->chatter_switches);
+            cf_put(f, "chatter_angle", j->chatter_angle, "rad");
+        }
+        fprintf(f, "\n[bearing]\n");
+        cf_put(f, "radius", b->radius, "m");
+        cf_put(f, "length", b->length, "m");
+        cf_put(f, "clearance", b->clearance, "m");
+        cf_put(f, "viscosity", b->viscosity, "Pa.s");
+        fprintf(f, "\n[film]\nmodel = %s\ncavitation = %s\n", c->film_type->name,
+                cf_cavitations[fo->cavitation]);
+        if (fvm || c->fields.enabled)
+            fprintf(f, "grid = %zux%zu\n", fo->n_alpha, fo->n_z);
+        if (fo->supply.enabled) {
+            cf_put(f, "supply_angle", fo->supply.angle, "rad");
+            cf_put(f, "supply_width", fo->supply.angular_width, "rad");
+            cf_put(f, "supply_axial_width", fo->supply.axial_width, "m");
+            cf_put(f, "supply_pressure", fo->supply.pressure, "Pa");
+        }
+    }
+
     fprintf(f, "\n[simulation]\n");
     if (o->end_type == CF_END_TIME)
         cf_put(f, "duration", o->end_time, "s");
@@ -1513,6 +2000,24 @@ static cf_status cf_write_case(FILE *f, const void *what, cf_error *err)
         cf_put(f, "time_step", o->grid_step, "s");
     else
         cf_put(f, "angle_step", o->grid_step, "rad");
+    if (c->has_joint) {
+        const cf_field_options *fd = &c->fields;
+        size_t i;
+        fprintf(f, "fields = %s\n", fd->enabled ? "yes" : "no");
+        if (fd->enabled) {
+            /* In rad without a unit and without blanks: eight angles of
+             * 17 digits still fit inih's line. */
+            fprintf(f, "; snapshots in degrees:");
+            for (i = 0; i < fd->n_snapshots; ++i)
+                fprintf(f, "%s %.6g", i ? "," : "", fd->snapshots[i] * (180.0 / CF_PI));
+            fprintf(f, "%s\nsnapshots = ", fd->n_snapshots ? "" : " none");
+            if (fd->n_snapshots == 0)
+                fprintf(f, "none");
+            for (i = 0; i < fd->n_snapshots; ++i)
+                fprintf(f, "%s%.17g", i ? "," : "", fd->snapshots[i]);
+            fprintf(f, "\n");
+        }
+    }
     return CF_OK;
 }
 
@@ -1559,6 +2064,13 @@ cf_status cf_case_write_resolved(const cf_case *c, const char *directory, const 
         return cf_error_set(err, CF_ERR_INVALID, "the speed_table drive has no table");
     if (c->load.type != CF_LOAD_NONE && c->load.type != CF_LOAD_CONSTANT && !c->load.table)
         return cf_error_set(err, CF_ERR_INVALID, "the %s load has no table", cf_load_types[c->load.type]);
+    if (c->has_joint && (!c->film_type || !c->film_type->name ||
+                         (unsigned)c->film.cavitation >= CF_COUNT_OF(cf_cavitations) ||
+                         (c->joint.model != CF_JOINT_LUBRICATED && c->joint.model != CF_JOINT_HYBRID) ||
+                         c->fields.n_snapshots > CF_MAX_SNAPSHOTS))
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "cf_case_write_resolved: the joint has no film model, or an unknown joint model, "
+                            "cavitation or snapshot count");
 
     /* Tables first: the case file never names a table that is not there. */
     if (c->drive.type == CF_DRIVE_SPEED_TABLE) {

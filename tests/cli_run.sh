@@ -6,7 +6,9 @@ set -uo pipefail
 
 bin=${CRANKFILM_BIN:?CRANKFILM_BIN is not set}
 src=${CRANKFILM_SOURCE_DIR:?CRANKFILM_SOURCE_DIR is not set}
-case_a=$src/examples/case-a.ini
+# The ideal-only reference case: this script checks the ideal model's
+# files (cli_joint.sh checks a clearance-joint run).
+case_a=$src/examples/case-a-ideal.ini
 
 failures=0
 checks=0
@@ -128,7 +130,7 @@ check "resolved.ini reproduces timeseries.csv byte for byte" \
 mkdir -p "$tmp/cwd"
 (cd "$tmp/cwd" && "$bin" run "$case_a" -q); rc=$?
 check "run without -o exits 0 (got $rc)" test "$rc" -eq 0
-check "default output folder out/case-a" test -s "$tmp/cwd/out/case-a/summary.json"
+check "default output folder out/case-a-ideal" test -s "$tmp/cwd/out/case-a-ideal/summary.json"
 
 # --verbose prints the integrator statistics.
 "$bin" run "$case_a" -o "$tmp/verbose" --verbose >"$tmp/verbose.out" 2>&1

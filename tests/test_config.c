@@ -132,8 +132,9 @@ static cf_case *load_ok(const char *path)
 static void error_unknown_section(void)
 {
     int line = count_lines(BASE) + 1;
-    EXPECT_ERROR(BASE "[bearing]\nradius = 10 mm\n", CF_ERR_CONFIG, line, "unknown section [bearing]",
-                 "the sections are");
+    EXPECT_ERROR(BASE "[piston]\nradius = 10 mm\n", CF_ERR_CONFIG, line, "unknown section [piston]",
+                 "the sections are [case], [mechanism], [crank], [rod], [slider], [gravity], [drive], [load], "
+                 "[joint], [bearing], [film], [simulation] and [output])");
     EXPECT_ERROR(BASE "[simulaton]\nrevolutions = 2\n", CF_ERR_CONFIG, line, "unknown section [simulaton]",
                  "did you mean [simulation]?");
     /* An empty unknown section is still an error (inih would not call us). */
@@ -260,6 +261,97 @@ static void error_no_effect(void)
                  "[output] angle_step = '1 deg'", "not both");
     EXPECT_ERROR(BASE "[load]\ntype = gas_angle\ntable = p.csv\npiston_area = 3 cm2\npiston_diameter = 2 cm\n",
                  CF_ERR_CONFIG, 21, "[load] piston_diameter = '2 cm'", "not both");
+}
+
+/* A clearance joint: BASE, then [joint] on lines 17-18, [bearing] on
+ * 19-23, [film] on 24-25. */
+#define JOINT_HYBRID "[joint]\nmodel = hybrid\n"
+#define BEARING                                                                                           \
+    "[bearing]\n"                                                                                         \
+    "radius = 9.5 mm\n"                                                                                   \
+    "length = 40 mm\n"                                                                                    \
+    "clearance = 0.5 mm\n"                                                                                \
+    "viscosity = 0.4 Pa.s\n"
+#define FILM_SHORT "[film]\nmodel = short\n"
+#define HYBRID BASE JOINT_HYBRID BEARING FILM_SHORT
+
+/* One test per class of error of the [joint], [bearing], [film] sections
+ * and the field output. */
+static void error_joint(void)
+{
+    const int after = count_lines(HYBRID) + 1; /* 26 */
+    /* Sections and keys that the ideal model would ignore. */
+    EXPECT_ERROR(BASE BEARING, CF_ERR_CONFIG, 17, "section [bearing] has no effect with [joint] model = ideal "
+                                                  "(the default)",
+                 "lubricated or hybrid");
+    EXPECT_ERROR(BASE "[joint]\nmodel = ideal\n" FILM_SHORT, CF_ERR_CONFIG, 19,
+                 "section [film] has no effect with [joint] model = ideal", NULL);
+    EXPECT_ERROR(BASE "[joint]\ncritical_eccentricity = 0.8\n", CF_ERR_CONFIG, 18,
+                 "[joint] critical_eccentricity = '0.8'", "has no effect with model = ideal (the default)");
+    EXPECT_ERROR(BASE "[output]\nfields = yes\n", CF_ERR_CONFIG, 18, "[output] fields = 'yes'",
+                 "has no effect with [joint] model = ideal");
+    EXPECT_ERROR(BASE "[joint]\nmodel = lubricated\nchatter_switches = 4\n" BEARING FILM_SHORT, CF_ERR_CONFIG,
+                 19, "[joint] chatter_switches = '4'", "has no effect with model = lubricated");
+    /* Words. */
+    EXPECT_ERROR(BASE "[joint]\nmodel = wobbly\n", CF_ERR_CONFIG, 18, "[joint] model = 'wobbly'",
+                 "expected ideal, lubricated or hybrid");
+    EXPECT_ERROR(HYBRID "[output]\nfields = maybe\n", CF_ERR_CONFIG, after + 1, "[output] fields = 'maybe'",
+                 "expected no or yes");
+    EXPECT_ERROR(BASE JOINT_HYBRID BEARING "[film]\nmodel = finite\n", CF_ERR_CONFIG, 25,
+                 "[film] model = 'finite': unknown film model 'finite': known: short, long", NULL);
+    /* Required keys and sections. */
+    EXPECT_ERROR(BASE JOINT_HYBRID "[bearing]\nradius = 9.5 mm\nlength = 40 mm\nclearance = 0.5 mm\n" FILM_SHORT,
+                 CF_ERR_CONFIG, 19, "[bearing] missing required key 'viscosity'",
+                 "needed with [joint] model = hybrid");
+    EXPECT_ERROR(BASE JOINT_HYBRID FILM_SHORT, CF_ERR_CONFIG, 0, "missing section [bearing], with its required key "
+                                                                  "'radius'",
+                 NULL);
+    EXPECT_ERROR(BASE JOINT_HYBRID BEARING, CF_ERR_CONFIG, 0, "missing section [film], with its required key 'model'",
+                 "short, long or fvm");
+    /* Ranges. */
+    EXPECT_ERROR(BASE JOINT_HYBRID "[bearing]\nradius = 9.5 mm\nlength = 40 mm\nclearance = 10 mm\n"
+                                   "viscosity = 0.4 Pa.s\n" FILM_SHORT,
+                 CF_ERR_CONFIG, 22, "[bearing] clearance = '10 mm'", "smaller than the pin's radius");
+    EXPECT_ERROR(BASE JOINT_HYBRID "[bearing]\nradius = 9.5 mm\nlength = 40 mm\nclearance = 0.5 mm\n"
+                                   "viscosity = 0.4 m\n" FILM_SHORT,
+                 CF_ERR_UNITS, 23, "[bearing] viscosity = '0.4 m'", "dynamic viscosity");
+    EXPECT_ERROR(BASE "[joint]\nmodel = hybrid\ncritical_eccentricity = 1\n" BEARING FILM_SHORT, CF_ERR_CONFIG, 19,
+                 "[joint] critical_eccentricity = '1'", "below 1");
+    EXPECT_ERROR(BASE "[joint]\nmodel = hybrid\nchatter_switches = 1\n" BEARING FILM_SHORT, CF_ERR_CONFIG, 19,
+                 "[joint] chatter_switches = '1'", "from 2");
+    EXPECT_ERROR(BASE "[joint]\nmodel = hybrid\ninitial_eccentricity_y = -0.3 mm\ninitial_eccentricity_x = 0.4 mm\n"
+                 BEARING FILM_SHORT,
+                 CF_ERR_CONFIG, 20, "[joint] initial_eccentricity_x = '0.4 mm'",
+                 "eccentricity ratio 1; expected below critical_eccentricity = 0.9");
+    EXPECT_ERROR(BASE "[joint]\nmodel = lubricated\ninitial_eccentricity_x = 0.6 mm\n" BEARING FILM_SHORT,
+                 CF_ERR_CONFIG, 19, "[joint] initial_eccentricity_x = '0.6 mm'", "expected below 1");
+    /* The film models' own rules, reported at the key. */
+    EXPECT_ERROR(HYBRID "cavitation = reynolds\n", CF_ERR_CONFIG, after, "[film] cavitation = 'reynolds'",
+                 "reynolds and jfo need model = fvm");
+    EXPECT_ERROR(HYBRID "supply_angle = 90 deg\n", CF_ERR_CONFIG, after, "[film] supply_angle = '90 deg'",
+                 "has no effect with model = short (an oil supply needs model = fvm)");
+    EXPECT_ERROR(HYBRID "grid = 36x12\n[output]\nfields = no\n", CF_ERR_CONFIG, after, "[film] grid = '36x12'",
+                 "has no effect with model = short and [output] fields = no");
+    EXPECT_ERROR(HYBRID "grid = 72 by 24\n", CF_ERR_CONFIG, after, "[film] grid = '72 by 24'",
+                 "N_ALPHA x N_Z");
+    EXPECT_ERROR(HYBRID "grid = 2x24\n", CF_ERR_CONFIG, after, "[film] grid = '2x24'", "at least 4 cells round");
+    if (cf_film_type_by_name("fvm")) {
+        EXPECT_ERROR(BASE JOINT_HYBRID BEARING "[film]\nmodel = fvm\nsupply_angle = 90 deg\n", CF_ERR_CONFIG, 24,
+                     "[film] missing required key 'supply_width'", "an oil supply needs supply_angle");
+    }
+    /* Snapshots. */
+    EXPECT_ERROR(HYBRID "[output]\nsnapshots = 0 deg, 400 deg\n", CF_ERR_CONFIG, after + 1,
+                 "[output] snapshots = '0 deg, 400 deg': angle 2, '400 deg'", "up to (not including) 360 deg");
+    EXPECT_ERROR(HYBRID "[output]\nsnapshots = 90 deg, 0.25 rev\n", CF_ERR_CONFIG, after + 1,
+                 "angle 2, '0.25 rev', is angle 1 again", NULL);
+    EXPECT_ERROR(HYBRID "[output]\nsnapshots = 90 deg, , 180 deg\n", CF_ERR_CONFIG, after + 1, "angle 2 is empty",
+                 NULL);
+    EXPECT_ERROR(HYBRID "[output]\nsnapshots = 90 kg\n", CF_ERR_UNITS, after + 1, "angle 1, '90 kg'",
+                 "not a unit of angle");
+    EXPECT_ERROR(HYBRID "[output]\nsnapshots = 0,1,2,3,4,5,6,0.5,1.5\n", CF_ERR_CONFIG, after + 1,
+                 "expected at most 8 crank angles", NULL);
+    EXPECT_ERROR(HYBRID "[output]\nfields = no\nsnapshots = 90 deg\n", CF_ERR_CONFIG, after + 2,
+                 "[output] snapshots = '90 deg'", "has no effect with fields = no");
 }
 
 static void error_syntax(void)
@@ -413,6 +505,31 @@ static void reference_case_a(void)
     CHECK(c->run.rtol == 1e-8 && c->run.atol == 1e-10 && c->run.max_step == 0.0 &&
           c->run.max_steps == 10000000L);
     CHECK(c->speed_table.table == NULL && c->load_table.table == NULL);
+    /* The pin of MODEL.md §6, the hybrid model. */
+    CHECK(c->has_joint == 1);
+    CHECK(c->joint.model == CF_JOINT_HYBRID);
+    CHECK(c->joint.critical_eccentricity == 0.9);
+    CHECK(c->joint.initial_eccentricity[0] == 0.0 && c->joint.initial_eccentricity[1] == 0.0);
+    CHECK(c->joint.chatter_switches == 8);
+    CHECK_NEAR(c->joint.chatter_angle, PI / 180.0, 1e-18);
+    CHECK_NEAR(c->bearing.radius, 9.5e-3, 1e-18);
+    CHECK_NEAR(c->bearing.length, 0.040, 1e-18);
+    CHECK_NEAR(c->bearing.clearance, 0.5e-3, 1e-19);
+    CHECK_NEAR(c->bearing.viscosity, 0.4, 1e-16);
+    CHECK(c->film_type != NULL && c->film_type == cf_film_type_by_name(c->film_type->name));
+    CHECK(c->film.cavitation == CF_CAVITATION_GUMBEL && c->film.n_alpha == 72 && c->film.n_z == 24);
+    CHECK(c->film.supply.enabled == 0 && c->film.store_fields == 1);
+    CHECK(c->fields.enabled == 1 && c->fields.n_snapshots == 4);
+    CHECK_NEAR(c->fields.snapshots[1], PI / 2, 1e-15);
+    CHECK_NEAR(c->fields.snapshots[3], 1.5 * PI, 1e-15);
+    cf_case_free(c);
+
+    /* The ideal-only variant: the same mechanism, no joint. */
+    c = load_ok(example("case-a-ideal.ini"));
+    if (!c)
+        return;
+    CHECK_NEAR(c->mechanism.rod_length, 0.12, 1e-17);
+    CHECK(c->has_joint == 0 && c->film_type == NULL && c->fields.enabled == 0 && c->bearing.clearance == 0.0);
     cf_case_free(c);
 }
 
@@ -448,6 +565,12 @@ static void reference_case_b(void)
         CHECK_NEAR(cf_table_eval(t, 1, 0.01), 1e5 * pow(1.03 / 0.53, 1.1), 1e-3);
     }
     CHECK(c->run.end_type == CF_END_REVOLUTIONS && c->run.revolutions == 20.0);
+    CHECK(c->has_joint == 1 && c->joint.model == CF_JOINT_HYBRID);
+    CHECK_NEAR(c->bearing.radius, 4e-3, 1e-18);
+    CHECK_NEAR(c->bearing.length, 12e-3, 1e-18);
+    CHECK_NEAR(c->bearing.clearance, 5e-6, 1e-21);
+    CHECK_NEAR(c->bearing.viscosity, 0.01, 1e-18);
+    CHECK(c->film_type != NULL && strcmp(c->film_type->name, "short") == 0);
     cf_case_free(c);
 }
 
@@ -514,6 +637,32 @@ static void compare_cases(const cf_case *a, const cf_case *b)
     CHECK(a->run.max_steps == b->run.max_steps);
     CHECK(same_table(a->speed_table.table, b->speed_table.table));
     CHECK(same_table(a->load_table.table, b->load_table.table));
+    CHECK(a->has_joint == b->has_joint);
+    CHECK(a->joint.model == b->joint.model);
+    SAME(joint.critical_eccentricity);
+    SAME(joint.initial_eccentricity[0]);
+    SAME(joint.initial_eccentricity[1]);
+    CHECK(a->joint.chatter_switches == b->joint.chatter_switches);
+    SAME(joint.chatter_angle);
+    SAME(bearing.radius);
+    SAME(bearing.length);
+    SAME(bearing.clearance);
+    SAME(bearing.viscosity);
+    CHECK(a->film_type == b->film_type);
+    CHECK(a->film.cavitation == b->film.cavitation);
+    CHECK(a->film.n_alpha == b->film.n_alpha && a->film.n_z == b->film.n_z);
+    CHECK(a->film.supply.enabled == b->film.supply.enabled);
+    SAME(film.supply.angle);
+    SAME(film.supply.angular_width);
+    SAME(film.supply.axial_width);
+    SAME(film.supply.pressure);
+    SAME(film.tolerance);
+    CHECK(a->film.max_iterations == b->film.max_iterations);
+    CHECK(a->film.store_fields == b->film.store_fields);
+    CHECK(a->fields.enabled == b->fields.enabled);
+    CHECK(a->fields.n_snapshots == b->fields.n_snapshots);
+    for (size_t k = 0; k < a->fields.n_snapshots && k < CF_MAX_SNAPSHOTS; ++k)
+        SAME(fields.snapshots[k]);
 }
 
 /* Writes `original` resolved into a fresh sub-folder, loads it back and
@@ -567,6 +716,54 @@ static void resolved_round_trips(void)
     if ((c = load_ok(example("case-b.ini")))) {
         round_trip(c, "resolved-b");
         cf_case_free(c);
+    }
+    if ((c = load_ok(example("case-a-ideal.ini")))) {
+        round_trip(c, "resolved-a-ideal");
+        cf_case_free(c);
+    }
+
+    /* Joints: a lubricated one started off centre without fields; a hybrid
+     * one with every [joint] key, eight snapshot angles that need all their
+     * digits (the longest line the resolved case writes), and with the fvm
+     * film, when it is built in, a supply hole and the JFO condition. */
+    write_file("lubricated.ini", BASE "[joint]\nmodel = lubricated\ninitial_eccentricity_x = 0.1 mm\n"
+                                      "initial_eccentricity_y = -0.37 mm\n" BEARING
+                                      "[film]\nmodel = long\n[output]\nfields = no\n");
+    if ((c = load_ok(fixture_path("lubricated.ini")))) {
+        CHECK(c->has_joint && c->joint.model == CF_JOINT_LUBRICATED && c->fields.enabled == 0);
+        CHECK(c->film.store_fields == 0 && strcmp(c->film_type->name, "long") == 0);
+        CHECK_NEAR(c->joint.initial_eccentricity[1], -0.37e-3, 1e-19);
+        round_trip(c, "resolved-lubricated");
+        cf_case_free(c);
+    }
+    write_file("hybrid.ini", BASE "[joint]\nmodel = hybrid\ncritical_eccentricity = 0.85\n"
+                                  "initial_eccentricity_x = 1e-5 m\nchatter_switches = 12\nchatter_angle = 0.3 deg\n"
+                                  BEARING "[film]\nmodel = short\ngrid = 36 x 12\n"
+                                  "[output]\nsnapshots = 1e-5 rad, 0.017 deg, 13 deg, 0.1 rev, 1.234567 rad, "
+                                  "123.456789 deg, 6.2 rad, 359.999 deg\n");
+    if ((c = load_ok(fixture_path("hybrid.ini")))) {
+        CHECK(c->joint.critical_eccentricity == 0.85 && c->joint.chatter_switches == 12);
+        CHECK(c->film.n_alpha == 36 && c->film.n_z == 12 && c->fields.n_snapshots == 8);
+        CHECK_NEAR(c->fields.snapshots[3], 0.2 * PI, 1e-15);
+        round_trip(c, "resolved-hybrid");
+        cf_case_free(c);
+    }
+    write_file("no-snapshots.ini", HYBRID "[output]\nsnapshots = none\n");
+    if ((c = load_ok(fixture_path("no-snapshots.ini")))) {
+        CHECK(c->fields.enabled == 1 && c->fields.n_snapshots == 0);
+        round_trip(c, "resolved-no-snapshots");
+        cf_case_free(c);
+    }
+    if (cf_film_type_by_name("fvm")) {
+        write_file("fvm.ini", BASE JOINT_HYBRID BEARING
+                   "[film]\nmodel = fvm\ncavitation = jfo\ngrid = 48x16\nsupply_angle = 90 deg\n"
+                   "supply_width = 20 deg\nsupply_axial_width = 4 mm\nsupply_pressure = 2 bar\n");
+        if ((c = load_ok(fixture_path("fvm.ini")))) {
+            CHECK(c->film.cavitation == CF_CAVITATION_JFO && c->film.supply.enabled == 1);
+            CHECK(c->film.supply.pressure == 2e5 && c->film.n_alpha == 48);
+            round_trip(c, "resolved-fvm");
+            cf_case_free(c);
+        }
     }
 
     /* A speed table in rpm and ms, a load table against degrees, a duration,
@@ -706,6 +903,7 @@ int main(void)
     error_wrong_dimension();
     error_out_of_range();
     error_no_effect();
+    error_joint();
     error_syntax();
     error_bad_table();
     table_files();

@@ -11,8 +11,11 @@
 #ifndef CRANKFILM_CONFIG_H
 #define CRANKFILM_CONFIG_H
 
+#include <stddef.h>
 #include <stdio.h>
+#include "crankfilm/film.h"
 #include "crankfilm/ideal.h"
+#include "crankfilm/joint.h"
 #include "crankfilm/mechanism.h"
 #include "crankfilm/status.h"
 #include "crankfilm/table.h"
@@ -28,6 +31,20 @@ typedef struct {
     char *path;             /* as resolved against the case file's folder */
 } cf_case_table;
 
+/* At most this many pressure-field snapshots: a few to look at (the
+ * mid-plane record has every sample), and few enough that the resolved
+ * case writes them on one line. */
+#define CF_MAX_SNAPSHOTS 8
+
+/* [output] fields and snapshots: the pressure-field output of a clearance
+ * joint (docs/output.md, "fields.h5"). */
+typedef struct {
+    int enabled;                          /* fields = yes */
+    size_t n_snapshots;
+    double snapshots[CF_MAX_SNAPSHOTS];   /* crank angles in [0, 2 pi) [rad],
+                                             each at most once, in file order */
+} cf_field_options;
+
 typedef struct {
     char *source_path;      /* the case file */
     char *title;            /* [case] title, may be empty */
@@ -37,6 +54,15 @@ typedef struct {
     cf_run_options run;
     cf_case_table speed_table;
     cf_case_table load_table;
+
+    /* [joint] model = lubricated or hybrid sets has_joint; with the default
+     * model = ideal it is 0 and everything below is zero (film_type NULL). */
+    int has_joint;
+    cf_joint_options joint;             /* [joint] */
+    cf_bearing bearing;                 /* [bearing] */
+    const cf_film_type *film_type;      /* [film] model; its name: film_type->name */
+    cf_film_options film;               /* [film]; store_fields = fields.enabled */
+    cf_field_options fields;            /* [output] fields, snapshots */
 } cf_case;
 
 /* Reads and validates a case file.  On error *out is NULL and err names the
