@@ -88,7 +88,7 @@ typedef enum {
     K_REVOLUTIONS, K_DURATION, K_RTOL, K_ATOL, K_MAX_STEP, K_MAX_STEPS,
     K_ANGLE_STEP, K_TIME_STEP, K_FIELDS, K_SNAPSHOTS,
     K_JOINT_MODEL, K_CRITICAL_ECCENTRICITY, K_INITIAL_ECCENTRICITY_X, K_INITIAL_ECCENTRICITY_Y,
-    K_CHATTER_SWITCHES, K_CHATTER_ANGLE,
+    K_CHATTER_SWITCHES, K_CHATTER_ANGLE, K_CHATTER_STOP,
     K_BEARING_RADIUS, K_BEARING_LENGTH, K_BEARING_CLEARANCE, K_BEARING_VISCOSITY,
     K_FILM_MODEL, K_FILM_CAVITATION, K_FILM_GRID, K_SUPPLY_ANGLE, K_SUPPLY_WIDTH, K_SUPPLY_AXIAL_WIDTH,
     K_SUPPLY_PRESSURE,
@@ -167,6 +167,7 @@ static const cf_key_spec cf_keys[K_COUNT] = {
     [K_CHATTER_SWITCHES] = {CF_SEC_JOINT, "chatter_switches", CF_KIND_INTEGER, "1", CF_RANGE_NONNEGATIVE,
                             "whole number"},
     [K_CHATTER_ANGLE] = {CF_SEC_JOINT, "chatter_angle", CF_KIND_NUMBER, "rad", CF_RANGE_POSITIVE, "angle"},
+    [K_CHATTER_STOP] = {CF_SEC_JOINT, "chatter_stop", CF_KIND_CHOICE, NULL, CF_RANGE_ANY, "yes or no"},
     [K_BEARING_RADIUS] = {CF_SEC_BEARING, "radius", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE, "length"},
     [K_BEARING_LENGTH] = {CF_SEC_BEARING, "length", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE, "length"},
     [K_BEARING_CLEARANCE] = {CF_SEC_BEARING, "clearance", CF_KIND_NUMBER, "m", CF_RANGE_POSITIVE, "length"},
@@ -205,7 +206,8 @@ static const char *const *cf_choices(cf_key_id key, size_t *count)
     case K_LOAD_TYPE: *count = CF_NLOAD_TYPES; return cf_load_types;
     case K_JOINT_MODEL: *count = CF_COUNT_OF(cf_joint_models); return cf_joint_models;
     case K_FILM_CAVITATION: *count = CF_COUNT_OF(cf_cavitations); return cf_cavitations;
-    case K_FIELDS: *count = CF_COUNT_OF(cf_yes_no); return cf_yes_no;
+    case K_FIELDS:
+    case K_CHATTER_STOP: *count = CF_COUNT_OF(cf_yes_no); return cf_yes_no;
     default: *count = 0; return NULL;
     }
 }
@@ -1231,7 +1233,8 @@ static int cf_joint_uses(int model, cf_key_id key)
     case K_INITIAL_ECCENTRICITY_Y: return model != CF_MODEL_IDEAL;
     case K_CRITICAL_ECCENTRICITY:
     case K_CHATTER_SWITCHES:
-    case K_CHATTER_ANGLE: return model == CF_MODEL_HYBRID;
+    case K_CHATTER_ANGLE:
+    case K_CHATTER_STOP: return model == CF_MODEL_HYBRID;
     default: return 0;
     }
 }
@@ -1374,12 +1377,14 @@ static cf_status cf_resolve_joint(cf_resolver *r)
         return cf_key_error(r->err, r->p->path, &r->p->entries[K_CHATTER_SWITCHES], K_CHATTER_SWITCHES,
                             CF_ERR_CONFIG, "expected a whole number of switches from 2 to %d", INT_MAX);
     j->chatter_angle = cf_has(r, K_CHATTER_ANGLE) ? cf_num(r, K_CHATTER_ANGLE) : CF_PI / 180.0;
+    j->chatter_stop = cf_has(r, K_CHATTER_STOP) ? r->p->entries[K_CHATTER_STOP].choice : 0;
     if (model != CF_MODEL_HYBRID) {
         /* Unused by the lubricated model; kept at the defaults so that the
          * struct is valid for cf_joint_create whatever the model. */
         j->critical_eccentricity = 0.9;
         j->chatter_switches = 8;
         j->chatter_angle = CF_PI / 180.0;
+        j->chatter_stop = 0;
     }
 
     /* [output] fields, snapshots */
@@ -1967,6 +1972,7 @@ static cf_status cf_write_case(FILE *f, const void *what, cf_error *err)
         if (j->model == CF_JOINT_HYBRID) {
             fprintf(f, "chatter_switches = %d\n", j->chatter_switches);
             cf_put(f, "chatter_angle", j->chatter_angle, "rad");
+            fprintf(f, "chatter_stop = %s\n", j->chatter_stop ? "yes" : "no");
         }
         fprintf(f, "\n[bearing]\n");
         cf_put(f, "radius", b->radius, "m");

@@ -510,7 +510,7 @@ static void reference_case_a(void)
     CHECK(c->joint.model == CF_JOINT_HYBRID);
     CHECK(c->joint.critical_eccentricity == 0.9);
     CHECK(c->joint.initial_eccentricity[0] == 0.0 && c->joint.initial_eccentricity[1] == 0.0);
-    CHECK(c->joint.chatter_switches == 8);
+    CHECK(c->joint.chatter_switches == 8 && c->joint.chatter_stop == 0);
     CHECK_NEAR(c->joint.chatter_angle, PI / 180.0, 1e-18);
     CHECK_NEAR(c->bearing.radius, 9.5e-3, 1e-18);
     CHECK_NEAR(c->bearing.length, 0.040, 1e-18);
@@ -643,6 +643,7 @@ static void compare_cases(const cf_case *a, const cf_case *b)
     SAME(joint.initial_eccentricity[0]);
     SAME(joint.initial_eccentricity[1]);
     CHECK(a->joint.chatter_switches == b->joint.chatter_switches);
+    CHECK(a->joint.chatter_stop == b->joint.chatter_stop);
     SAME(joint.chatter_angle);
     SAME(bearing.radius);
     SAME(bearing.length);
@@ -738,11 +739,13 @@ static void resolved_round_trips(void)
     }
     write_file("hybrid.ini", BASE "[joint]\nmodel = hybrid\ncritical_eccentricity = 0.85\n"
                                   "initial_eccentricity_x = 1e-5 m\nchatter_switches = 12\nchatter_angle = 0.3 deg\n"
+                                  "chatter_stop = yes\n"
                                   BEARING "[film]\nmodel = short\ngrid = 36 x 12\n"
                                   "[output]\nsnapshots = 1e-5 rad, 0.017 deg, 13 deg, 0.1 rev, 1.234567 rad, "
                                   "123.456789 deg, 6.2 rad, 359.999 deg\n");
     if ((c = load_ok(fixture_path("hybrid.ini")))) {
         CHECK(c->joint.critical_eccentricity == 0.85 && c->joint.chatter_switches == 12);
+        CHECK(c->joint.chatter_stop == 1);
         CHECK(c->film.n_alpha == 36 && c->film.n_z == 12 && c->fields.n_snapshots == 8);
         CHECK_NEAR(c->fields.snapshots[3], 0.2 * PI, 1e-15);
         round_trip(c, "resolved-hybrid");
