@@ -88,9 +88,20 @@ cf_status cf_integrator_init(cf_integrator *in, const cf_integrator_setup *s, do
     if ((flag = CVodeInit(in->cvode, s->rhs, t0, in->y)) != CV_SUCCESS)
         return cf_integrator_failure(in, flag, "CVodeInit", t0, err);
     if ((flag = CVodeSetUserData(in->cvode, s->user)) != CV_SUCCESS ||
-        (flag = CVodeSStolerances(in->cvode, s->rtol, s->atol)) != CV_SUCCESS ||
         (flag = CVodeSetLinearSolver(in->cvode, in->solver, in->matrix)) != CV_SUCCESS)
         return cf_integrator_failure(in, flag, "setting up", t0, err);
+    if (s->atol_vector) {
+        N_Vector atol = N_VNew_Serial(s->n, in->context);
+        if (!atol)
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the tolerances");
+        load(atol, s->atol_vector, s->n);
+        flag = CVodeSVtolerances(in->cvode, s->rtol, atol);   /* CVODE copies it */
+        N_VDestroy(atol);
+    } else {
+        flag = CVodeSStolerances(in->cvode, s->rtol, s->atol);
+    }
+    if (flag != CV_SUCCESS)
+        return cf_integrator_failure(in, flag, "setting the tolerances", t0, err);
     if (s->n_quad > 0) {
         load(in->quad, q0, s->n_quad);
         if ((flag = CVodeQuadInit(in->cvode, s->quad_rhs, in->quad)) != CV_SUCCESS ||

@@ -35,6 +35,7 @@ typedef struct {
     const int *root_directions;
     void *user;
     double rtol, atol, max_step;
+    const double *atol_vector;   /* per-state absolute tolerances, or NULL */
 } cf_integrator_setup;
 
 /* Creates and initializes at (t0, y0, quadratures q0). */

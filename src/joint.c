@@ -131,7 +131,7 @@ static void attach_fields(cf_joint *j, cf_joint_sample *s)
 }
 
 cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
-                                   cf_joint_sample *s, cf_error *err)
+                                   cf_joint_sample *s, double *e_ddot, cf_error *err)
 {
     const cf_mechanism *m = &j->mechanism;
     const double r = m->crank_length, l = m->rod_length, d = m->offset;
@@ -142,21 +142,30 @@ cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
     cf_status status = cf_joint_speed(j, t, y, &omega, &alpha_p, err);
     if (status != CF_OK)
         return status;
-    const double theta = y[0], phi = y[2], phi_dot = y[3], x = y[4], x_dot = y[5];
     for (int i = 0; i < LUB_STATES; ++i)
         if (!isfinite(y[i]))
             return cf_error_set(err, CF_ERR_NONFINITE, "the state is not finite at t = "
                                 "%.9g s", t);
-    const double st = sin(theta), ct = cos(theta), sp = sin(phi), cp = cos(phi);
+    /* Loop closure with the pin at e from the bore centre (x, d):
+     * r sin(theta) + l sin(phi) = d + e_y,  x = r cos(theta) + l cos(phi) - e_x. */
+    const double theta = y[0];
+    const double st = sin(theta), ct = cos(theta);
+    double sp = (d + y[3] - r * st) / l;
+    if (!(fabs(sp) < 1.0))
+        return cf_error_set(err, CF_ERR_GEOMETRY, "the rod cannot reach the pin at t = "
+                            "%.9g s", t);
+    const double phi = asin(sp), cp = cos(phi);
+    const double phi_dot = (y[5] - r * ct * omega) / (l * cp);
+    const double x = r * ct + l * cp - y[2];
+    const double x_dot = -r * st * omega - l * sp * phi_dot - y[4];
 
     memset(s, 0, sizeof *s);
     s->t = t;
     s->mode = CF_MODE_LUBRICATED;
-    /* Pin centre P on the rod, bore centre S = (x, d) in the slider. */
-    s->e[0] = r * ct + l * cp - x;
-    s->e[1] = r * st + l * sp - d;
-    s->e_dot[0] = -r * st * omega - l * sp * phi_dot - x_dot;
-    s->e_dot[1] = r * ct * omega + l * cp * phi_dot;
+    s->e[0] = y[2];
+    s->e[1] = y[3];
+    s->e_dot[0] = y[4];
+    s->e_dot[1] = y[5];
 
     cf_film_input in = {.e = {s->e[0], s->e[1]}, .e_dot = {s->e_dot[0], s->e_dot[1]},
                         .journal_speed = phi_dot,
@@ -235,6 +244,11 @@ cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
     s->reaction_o[0] = m1 * (acc_g1[0] - g[0]) + s->reaction_a[0];
     s->reaction_o[1] = m1 * (acc_g1[1] - g[1]) + s->reaction_a[1];
 
+    if (e_ddot) {   /* P_ddot - S_ddot */
+        double w2 = omega * omega, p2 = phi_dot * phi_dot;
+        e_ddot[0] = r * (-st * alpha - ct * w2) + l * (-sp * phi_ddot - cp * p2) - x_ddot;
+        e_ddot[1] = r * (ct * alpha - st * w2) + l * (cp * phi_ddot - sp * p2);
+    }
     s->kinetic = 0.5 * (m11 * omega * omega + 2.0 * m12 * omega * phi_dot +
                         m22 * phi_dot * phi_dot + m3 * x_dot * x_dot);
     double g1[2] = {a1 * ct, a1 * st};
@@ -298,25 +312,20 @@ cf_status cf_joint_contact_balance(cf_joint *j, double t, const cf_joint_sample 
                                    double *film_push, double *load, double *separation,
                                    cf_error *err)
 {
-    const cf_mechanism *m = &j->mechanism;
     double r = hypot(s->e[0], s->e[1]);
     double n[2] = {s->e[0] / r, s->e[1] / r};
     /* The lubricated model at the contact state: e_dot = 0, the film at e*
      * with the rod's speed as journal speed. */
-    const double y[LUB_STATES] = {s->theta, s->omega, s->phi, s->phi_dot, s->x, s->x_dot};
+    const double y[LUB_STATES] = {s->theta, s->omega, s->e[0], s->e[1], 0.0, 0.0};
     cf_joint_sample lub;
-    cf_status status = cf_joint_eval_lubricated(j, t, y, &lub, err);
+    double acc[2];
+    cf_status status = cf_joint_eval_lubricated(j, t, y, &lub, acc, err);
     if (status != CF_OK)
         return status;
     *film_push = -(lub.film_force[0] * n[0] + lub.film_force[1] * n[1]);
     /* The rod presses the slider through the pin along n. */
     *load = s->reaction_b[0] * n[0] + s->reaction_b[1] * n[1];
-    /* e_ddot = P_ddot - S_ddot with the lubricated accelerations. */
-    const double rc = m->crank_length, l = m->rod_length;
-    double st = sin(lub.theta), ct = cos(lub.theta), sp = sin(lub.phi), cp = cos(lub.phi);
-    double w2 = lub.omega * lub.omega, p2 = lub.phi_dot * lub.phi_dot;
-    double ex = rc * (-st * lub.alpha - ct * w2) + l * (-sp * lub.phi_ddot - cp * p2) - lub.x_ddot;
-    double ey = rc * (ct * lub.alpha - st * w2) + l * (cp * lub.phi_ddot - sp * p2);
+    double ex = acc[0], ey = acc[1];
     *separation = -(n[0] * ex + n[1] * ey);
     return CF_OK;
 }

@@ -7,7 +7,11 @@
 
 #include "crankfilm/joint.h"
 
-/* Lubricated state y = (theta, omega, phi, phi_dot, x, x_dot); contact
+/* Lubricated state y = (theta, omega, e_x, e_y, e_dot_x, e_dot_y): the
+ * eccentricity itself rather than (phi, x), because e is a difference of
+ * positions some 10^4 times larger than it, and integrated as a state it is
+ * resolved to the integrator's relative tolerance instead of being lost in
+ * the rounding of x.  phi and x follow from the loop closure.  Contact
  * state y = (theta, omega).  For a prescribed drive omega is carried but
  * the prescribed speed is used (omega' = alpha(t) keeps them together). */
 enum { LUB_STATES = 6, CONTACT_STATES = 2 };
@@ -29,9 +33,10 @@ struct cf_joint {
 };
 
 /* Everything at a lubricated state; solves the film (dt from the accepted
- * state).  Fields are attached to the sample when the film keeps them. */
+ * state).  Fields are attached to the sample when the film keeps them.
+ * e_ddot (may be NULL) receives the relative acceleration of the pin. */
 cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
-                                   cf_joint_sample *s, cf_error *err);
+                                   cf_joint_sample *s, double *e_ddot, cf_error *err);
 
 /* Everything at a contact state (pin at j->contact_e). */
 cf_status cf_joint_eval_contact(cf_joint *j, double t, const double *y,

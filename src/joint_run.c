@@ -71,9 +71,10 @@ static int lub_rhs(double t, N_Vector yv, N_Vector ydotv, void *user)
     double *y = N_VGetArrayPointer(yv), *ydot = N_VGetArrayPointer(ydotv);
     cf_joint_sample s;
     cf_error err;
-    if (cf_joint_eval_lubricated(d->j, t, y, &s, &err) != CF_OK)
+    double e_ddot[2];
+    if (cf_joint_eval_lubricated(d->j, t, y, &s, e_ddot, &err) != CF_OK)
         return note_failure(d, &err);
-    const double v[LUB_STATES] = {s.omega, s.alpha, s.phi_dot, s.phi_ddot, s.x_dot, s.x_ddot};
+    const double v[LUB_STATES] = {s.omega, s.alpha, y[4], y[5], e_ddot[0], e_ddot[1]};
     for (int i = 0; i < LUB_STATES; ++i) {
         if (!isfinite(v[i]))
             return 1;
@@ -88,7 +89,7 @@ static int lub_quad(double t, N_Vector yv, N_Vector qv, void *user)
     double *y = N_VGetArrayPointer(yv), *q = N_VGetArrayPointer(qv);
     cf_joint_sample s;
     cf_error err;
-    if (cf_joint_eval_lubricated(d->j, t, y, &s, &err) != CF_OK)
+    if (cf_joint_eval_lubricated(d->j, t, y, &s, NULL, &err) != CF_OK)
         return note_failure(d, &err);
     q[QUAD_DRIVE] = s.drive_torque * s.omega;
     q[QUAD_DAMPING] = d->j->mechanism.crank_damping * s.omega * s.omega;
@@ -103,7 +104,7 @@ static int lub_roots(double t, N_Vector yv, double *g, void *user)
     double *y = N_VGetArrayPointer(yv);
     cf_joint_sample s;
     cf_error err;
-    if (cf_joint_eval_lubricated(d->j, t, y, &s, &err) != CF_OK)
+    if (cf_joint_eval_lubricated(d->j, t, y, &s, NULL, &err) != CF_OK)
         return note_failure(d, &err);
     g[ROOT_MODE] = s.eccentricity_ratio - d->eps_threshold;
     g[ROOT_END] = d->ends_by_angle ? s.theta - d->theta_end : -1.0;
@@ -186,7 +187,7 @@ static cf_status to_contact(driver *d, double t, const double *y, double *y_cont
     cf_joint *j = d->j;
     const cf_mechanism *m = &j->mechanism;
     cf_joint_sample s;
-    cf_status status = cf_joint_eval_lubricated(j, t, y, &s, err);
+    cf_status status = cf_joint_eval_lubricated(j, t, y, &s, NULL, err);
     if (status != CF_OK)
         return status;
     status = cf_ideal_set_pin_eccentricity(j->rigid, s.e, err);
@@ -269,7 +270,7 @@ static cf_status to_lubricated(driver *d, double t, const double *y, double *y_l
                                       err);
     if (status != CF_OK)
         return status;
-    const double v[LUB_STATES] = {y[0], y[1], c.phi, c.phi_dot, c.x, c.x_dot};
+    const double v[LUB_STATES] = {y[0], y[1], c.e[0], c.e[1], 0.0, 0.0};
     memcpy(y_lub, v, sizeof v);
     return CF_OK;
 }
@@ -277,13 +278,28 @@ static cf_status to_lubricated(driver *d, double t, const double *y, double *y_l
 /* Eccentricity ratio of a lubricated state. */
 static double ratio_of(const cf_joint *j, const double *y)
 {
-    const cf_mechanism *m = &j->mechanism;
-    double ex = m->crank_length * cos(y[0]) + m->rod_length * cos(y[2]) - y[4];
-    double ey = m->crank_length * sin(y[0]) + m->rod_length * sin(y[2]) - m->offset;
-    return hypot(ex, ey) / j->bearing.clearance;
+    return hypot(y[2], y[3]) / j->bearing.clearance;
 }
 
 /* ---------------------------------------------------------------- driver */
+
+/* Keeps the film's extremes of a lubricated sample. */
+static void track_extremes(cf_joint_stats *st, const cf_joint_sample *s)
+{
+    if (s->mode != CF_MODE_LUBRICATED)
+        return;
+    if (s->h_min < st->min_film_thickness) {
+        st->min_film_thickness = s->h_min;
+        st->min_film_t = s->t;
+        st->min_film_theta = s->theta;
+    }
+    if (s->p_max > st->max_pressure) {
+        st->max_pressure = s->p_max;
+        st->max_pressure_t = s->t;
+        st->max_pressure_theta = s->theta;
+    }
+}
+
 
 typedef struct {
     driver *d;
@@ -293,6 +309,7 @@ typedef struct {
     double energy_switches;
     double last_t;
     long samples;
+    cf_joint_stats *stats;
 } emitter;
 
 static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
@@ -305,7 +322,7 @@ static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
     if (isfinite(theta_exact))
         yy[0] = theta_exact;
     cf_status status = mode == CF_MODE_LUBRICATED
-                           ? cf_joint_eval_lubricated(e->d->j, t, yy, &s, err)
+                           ? cf_joint_eval_lubricated(e->d->j, t, yy, &s, NULL, err)
                            : cf_joint_eval_contact(e->d->j, t, yy, &s, err);
     if (status != CF_OK)
         return status;
@@ -314,6 +331,7 @@ static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
     s.work_load = q[QUAD_LOAD];
     s.work_film = q[QUAD_FILM];
     s.energy_switches = e->energy_switches;
+    track_extremes(e->stats, &s);
     e->last_t = t;
     ++e->samples;
     if (e->on_sample && e->on_sample(&s, e->user))
@@ -367,6 +385,7 @@ typedef struct {
     int count;
 } switch_history;
 
+
 cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                        cf_joint_sample_fn on_sample, void *sample_user,
                        cf_switch_fn on_switch, void *switch_user,
@@ -381,8 +400,8 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     d.hold_until = -INFINITY;
     d.eps_margin = fmax(10.0 * options->rtol, 10.0 * options->atol / j->bearing.clearance);
     cf_integrator lub = {0}, contact = {0};
-    emitter e = {.d = &d, .on_sample = on_sample, .user = sample_user};
-    cf_joint_stats local = {0};
+    cf_joint_stats local = {.min_film_thickness = INFINITY, .max_pressure = 0.0};
+    emitter e = {.d = &d, .on_sample = on_sample, .user = sample_user, .stats = &local};
     switch_history history = {.count = 0};
     cf_status status = cf_run_options_check(options, err);
 
@@ -399,14 +418,8 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         j->contact_e[1] = j->options.initial_eccentricity[1];
         status = cf_ideal_set_pin_eccentricity(j->rigid, j->contact_e, err);
     }
-    if (status == CF_OK) {
-        cf_joint_sample c;
-        status = cf_joint_eval_contact(j, 0.0, y, &c, err);
-        y[2] = c.phi;
-        y[3] = c.phi_dot;
-        y[4] = c.x;
-        y[5] = c.x_dot;
-    }
+    y[2] = j->options.initial_eccentricity[0];
+    y[3] = j->options.initial_eccentricity[1];
     d.theta0 = y[0];
     d.theta_end = y[0] + options->revolutions * two_pi;
     double theta_now = y[0];
@@ -433,7 +446,15 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         .quad_rhs = lub_quad, .roots = lub_roots, .root_directions = directions,
         .user = &d, .rtol = options->rtol, .atol = options->atol,
         .max_step = options->max_step};
+    /* atol is an angle tolerance; the eccentricity takes it as a fraction
+     * of the clearance, its rate as that fraction per crank radian. */
+    const double c = j->bearing.clearance, rate = fmax(fabs(omega0), 1.0);
+    const double lub_atol[LUB_STATES] = {options->atol, options->atol,
+                                         options->atol * c, options->atol * c,
+                                         options->atol * c * rate, options->atol * c * rate};
+    lub_setup.atol_vector = lub_atol;
     cf_integrator_setup contact_setup = lub_setup;
+    contact_setup.atol_vector = NULL;
     contact_setup.n = CONTACT_STATES;
     contact_setup.rhs = contact_rhs;
     contact_setup.quad_rhs = contact_quad;
@@ -446,7 +467,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         status = cf_integrator_stop_time(&lub, stop, err);
     if (status == CF_OK && cf_film_has_memory(j->film)) {
         cf_joint_sample s;   /* the film starts in its steady state */
-        status = cf_joint_eval_lubricated(j, 0.0, y, &s, err);
+        status = cf_joint_eval_lubricated(j, 0.0, y, &s, NULL, err);
         if (status == CF_OK)
             status = cf_film_accept(j->film);
     }
@@ -550,6 +571,11 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                 double y_new[LUB_STATES], drive_work = 0.0, separation = 0.0;
                 cf_integrator_add_stats(in, &local.integrator);
                 if (mode == CF_MODE_LUBRICATED) {
+                    cf_joint_sample at_event;
+                    status = cf_joint_eval_lubricated(j, t_event, ys, &at_event, NULL, err);
+                    if (status != CF_OK)
+                        break;
+                    track_extremes(&local, &at_event);
                     status = to_contact(&d, t_event, ys, y_new, &drive_work, &separation, &ev,
                                         err);
                     if (status != CF_OK)
@@ -632,21 +658,25 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         if (mode == CF_MODE_LUBRICATED && d.eps_threshold > d.eps_limit &&
             ratio_of(j, N_VGetArrayPointer(in->y)) < d.eps_limit - d.eps_margin)
             d.eps_threshold = d.eps_limit;
-        /* Advance a film with memory to the accepted state. */
-        if (cf_film_has_memory(j->film)) {
+        /* The film at the accepted state: its extremes, and for a film with
+         * memory the state the next step starts from. */
+        if (mode == CF_MODE_LUBRICATED || cf_film_has_memory(j->film)) {
             cf_joint_sample s;
             double push, load, separation;
             const double *yy = N_VGetArrayPointer(in->y);
             status = mode == CF_MODE_LUBRICATED
-                         ? cf_joint_eval_lubricated(j, t, yy, &s, err)
+                         ? cf_joint_eval_lubricated(j, t, yy, &s, NULL, err)
                          : cf_joint_eval_contact(j, t, yy, &s, err);
             if (status == CF_OK && mode == CF_MODE_CONTACT)
                 status = cf_joint_contact_balance(j, t, &s, &push, &load, &separation, err);
             if (status == CF_OK)
+                track_extremes(&local, &s);
+            if (status == CF_OK && cf_film_has_memory(j->film)) {
                 status = cf_film_accept(j->film);
+                j->film_accepted_t = t;
+            }
             if (status != CF_OK)
                 break;
-            j->film_accepted_t = t;
         }
         if (options->max_steps > 0 && steps_total >= options->max_steps) {
             status = cf_error_set(err, CF_ERR_INTEGRATOR, "gave up after max_steps = %ld "
@@ -680,6 +710,8 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     local.integrator.samples = e.samples;
     local.integrator.wall_seconds = cf_wall_clock() - wall0;
     local.film_solves = cf_film_solve_count(j->film);
+    if (!isfinite(local.min_film_thickness))   /* never lubricated: say so with 0 */
+        local.min_film_thickness = 0.0;
     if (stats)
         *stats = local;
     cf_integrator_free(&lub);

@@ -111,6 +111,10 @@ typedef struct {
     long switches;
     long chatter_episodes;
     double time_in_contact;           /* [s] */
+    /* Extremes of the lubricated film over every accepted time step and
+     * every switch instant (finer than the output grid). */
+    double min_film_thickness, min_film_t, min_film_theta;
+    double max_pressure, max_pressure_t, max_pressure_theta;
 } cf_joint_stats;
 
 typedef struct cf_joint cf_joint;
