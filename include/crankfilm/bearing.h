@@ -1,0 +1,182 @@
+/*
+ * crankfilm — steady-state analysis of a journal bearing: the quantities of
+ * the classical design charts (Raimondi & Boyd) from any film model
+ * (MODEL.md §4), and the inverse problem (the eccentricity that carries a
+ * given load).  docs/bearing.md defines every quantity and works an example.
+ *
+ * Steady state: the journal turns at a constant omega_j = 2 pi N relative
+ * to the bearing and its centre does not move (e_dot = 0).  The pin is put
+ * at e = (eps c, 0), on +x; the load W on the pin balances the film force,
+ * W_vector = -F, so W = |F|.  With P = W / (2 R L) the load per projected
+ * area:
+ *
+ *     Sommerfeld number      S = (R/c)^2 mu |N| / P
+ *     attitude angle         phi: from the load line to the line of centres,
+ *                            positive in the sense of rotation
+ *     friction variable      (R/c) f,  f = (|M| / R) / W
+ *     flow variable          Q_s / (R c |N| L)
+ *     pressure ratio         P / p_max
+ *
+ * M is the film's friction torque on the journal; |M| / R is the friction
+ * force at the journal surface.  The film command's state and the pressure
+ * field files are written here too, so that the program only parses and
+ * prints.
+ */
+#ifndef CRANKFILM_BEARING_H
+#define CRANKFILM_BEARING_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "crankfilm/film.h"
+#include "crankfilm/status.h"
+#include "crankfilm/units.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------ one operating point */
+
+typedef struct {
+    double eccentricity_ratio;   /* eps = e / c, in (0, 1) */
+    double attitude;             /* phi [rad], in [0, pi] for a film that carries */
+    double load;                 /* W = |F| [N] */
+    double unit_load;            /* P = W / (2 R L) [Pa] */
+    double sommerfeld;           /* S */
+    double friction_force;       /* |M| / R [N] */
+    double friction_coefficient; /* f */
+    double friction_variable;    /* (R/c) f */
+    double flow_variable;        /* Q_s / (R c |N| L) */
+    double pressure_ratio;       /* P / p_max */
+    cf_film_result film;         /* the film's own result (force, torque,
+                                    h_min, p_max, leakage, convergence) */
+} cf_bearing_point;
+
+/* The inverse problem finds eps to this absolute tolerance (Brent's method
+ * on ln|F(eps)| - ln W, which is smooth and monotone in eps), within
+ * [CF_BEARING_EPS_MIN, CF_BEARING_EPS_MAX]. */
+#define CF_BEARING_EPS_TOLERANCE 1e-12
+#define CF_BEARING_EPS_MIN 1e-9
+#define CF_BEARING_EPS_MAX (1.0 - 1e-6)
+
+/* A steady analysis: one film at one speed.  The film is the caller's
+ * (any model, created with cf_film_create) and must outlive the analysis;
+ * the analysis never accepts a solve, so a mass-conserving film keeps the
+ * state it had (full of oil when new) and every point is independent. */
+typedef struct cf_bearing_steady cf_bearing_steady;
+
+/* journal_speed: omega_j [rad/s], non-zero (either sense). */
+cf_status cf_bearing_steady_create(cf_film *film, double journal_speed,
+                                   cf_bearing_steady **steady, cf_error *err);
+void cf_bearing_steady_free(cf_bearing_steady *steady);
+
+/* The design-chart quantities at eccentricity ratio eps, 0 < eps < 1.
+ * Every number is finite (else an error). */
+cf_status cf_bearing_steady_at(cf_bearing_steady *steady, double eps,
+                               cf_bearing_point *point, cf_error *err);
+
+/* The point whose load is W > 0.  point->film.converged is 0 if the film's
+ * own iteration did not converge at the result. */
+cf_status cf_bearing_steady_for_load(cf_bearing_steady *steady, double load,
+                                     cf_bearing_point *point, cf_error *err);
+
+/* The film's fields (cf_film_fields) are those of the last point returned:
+ * cf_bearing_steady_for_load solves at its result once more. */
+
+/* Statistics: film solves since creation; root-finding iterations of the
+ * last cf_bearing_steady_for_load. */
+long cf_bearing_steady_solves(const cf_bearing_steady *steady);
+long cf_bearing_steady_root_iterations(const cf_bearing_steady *steady);
+
+/* ------------------------------------------------------------- writers */
+
+/* The design-chart CSV: a header of "name [unit]" fields, then one row per
+ * point, "%.10g" (docs/bearing.md lists the columns).  A non-finite value
+ * is refused (CF_ERR_NONFINITE). */
+cf_status cf_bearing_table_write_header(FILE *out, cf_error *err);
+cf_status cf_bearing_table_write_point(FILE *out, const cf_bearing_point *point,
+                                       cf_error *err);
+
+/* The last solve's pressure field (and film fraction, if the model has one):
+ * "alpha_deg [deg],z_mm [mm],p [Pa][,fraction [1]]", one row per cell
+ * centre, alpha fastest.  CF_ERR_INVALID if the film keeps no field
+ * (closed-form models: create them with options.store_fields = 1). */
+cf_status cf_bearing_fields_write(const cf_film *film, FILE *out, cf_error *err);
+
+/* ------------------------------------------------------------- inputs */
+
+/*
+ * What `crankfilm bearing` and `crankfilm film` read, from a bearing file
+ * (INI: sections [bearing], [film], [operating]) and from options.  Every
+ * value remembers where it came from (a "source" label such as
+ * "case.ini:4: [bearing] radius = '9.5 mm'" or "--radius '9.5mm'"), so that
+ * an error found later names it.  docs/bearing.md lists the keys.
+ */
+typedef enum {
+    CF_BKEY_RADIUS, CF_BKEY_LENGTH, CF_BKEY_CLEARANCE, CF_BKEY_VISCOSITY,
+    CF_BKEY_MODEL, CF_BKEY_CAVITATION, CF_BKEY_GRID, CF_BKEY_TOLERANCE,
+    CF_BKEY_MAX_ITERATIONS, CF_BKEY_SUPPLY_ANGLE, CF_BKEY_SUPPLY_WIDTH,
+    CF_BKEY_SUPPLY_AXIAL, CF_BKEY_SUPPLY_PRESSURE,
+    CF_BKEY_SPEED, CF_BKEY_EPS, CF_BKEY_LOAD,
+    CF_BKEY_COUNT
+} cf_bearing_key;
+
+/* The section ("bearing", "film", "operating") and name of a key. */
+const char *cf_bearing_key_section(cf_bearing_key key);
+const char *cf_bearing_key_name(cf_bearing_key key);
+/* The key `name` of `section`; -1 if none. */
+int cf_bearing_key_find(const char *section, const char *name);
+
+typedef struct cf_bearing_input cf_bearing_input;
+
+cf_status cf_bearing_input_create(const cf_units *units, cf_bearing_input **input,
+                                  cf_error *err);
+void cf_bearing_input_free(cf_bearing_input *input);
+
+/* Sets one key from text, replacing any earlier value.  On error the
+ * message says what is wrong with the value, not where it came from (the
+ * caller has `source`, which is kept for later messages). */
+cf_status cf_bearing_input_set(cf_bearing_input *input, cf_bearing_key key,
+                               const char *value, const char *source, cf_error *err);
+void cf_bearing_input_unset(cf_bearing_input *input, cf_bearing_key key);
+int cf_bearing_input_has(const cf_bearing_input *input, cf_bearing_key key);
+/* NULL if the key is not set. */
+const char *cf_bearing_input_source(const cf_bearing_input *input, cf_bearing_key key);
+
+/* Reads a bearing file.  Errors read "FILE:LINE: [section] key = 'value':
+ * why", like case files (docs/config.md); a key given twice, an unknown
+ * section or key are errors.  Keys of the file replace earlier values. */
+cf_status cf_bearing_input_load(cf_bearing_input *input, const char *path, cf_error *err);
+
+/* The resolved values, after the cross-key checks (a supply needs its
+ * angle, widths and pressure; eps and load exclude each other).  Missing
+ * required keys are reported by name ("[bearing] radius"); `need` says
+ * which groups are required: */
+enum {
+    CF_BNEED_BEARING = 1,     /* radius, length, clearance, viscosity */
+    CF_BNEED_OPERATING = 2    /* speed, and eps or load */
+};
+typedef struct {
+    cf_bearing bearing;
+    const cf_film_type *type;      /* default short */
+    cf_film_options options;       /* cf_film_options_default, then the keys */
+    double journal_speed;          /* [rad/s] */
+    const double *eps;             /* owned by the input */
+    size_t n_eps;
+    const double *loads;           /* owned by the input */
+    size_t n_loads;
+} cf_bearing_resolved;
+
+cf_status cf_bearing_input_resolve(const cf_bearing_input *input, int need,
+                                   cf_bearing_resolved *out, cf_error *err);
+
+/* cf_film_create for the resolved input; a refusal (cavitation or supply
+ * the model lacks, a grid too small) names the keys that chose them. */
+cf_status cf_bearing_input_create_film(const cf_bearing_input *input,
+                                       const cf_bearing_resolved *resolved, cf_film **film,
+                                       cf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
