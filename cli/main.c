@@ -18,6 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bearing_cli.h"
 #include "cli.h"
 #include "crankfilm/config.h"
 #include "crankfilm/ideal.h"
@@ -61,6 +62,9 @@ static const char usage_main[] =
     "  run CASE.ini [-o DIR]   simulate a case; results in DIR (default out/CASE)\n"
     "  check CASE.ini          validate a case file\n"
     "  plot DIR                make plots of a run's results in DIR/plots\n"
+    "  bearing [FILE.ini]      steady bearing design chart (CSV), or the\n"
+    "                          eccentricity for a load (see bearing --help)\n"
+    "  film                    one film state, solved and printed as JSON\n"
     "\n"
     "options:\n"
     "  -h, --help       show help (after a command: that command's help)\n"
@@ -487,6 +491,12 @@ done:
 
 int main(int argc, char **argv)
 {
+    /* bearing and film read their own options (cli/film_args.c). */
+    int handled;
+    int film_code = cli_film_commands(argc, argv, &handled);
+    if (handled)
+        return film_code;
+
     cli_args a;
     if (parse_args(argc, argv, &a) != 0)
         return CLI_EXIT_USAGE;

@@ -1,0 +1,469 @@
+/*
+ * `crankfilm bearing`: the steady-state design chart of a journal bearing
+ * (bearing.h, docs/bearing.md).  This file parses the options, prints the
+ * table and draws the pressure map; the numbers come from the library.
+ */
+#define _POSIX_C_SOURCE 200809L   /* fork, execlp, waitpid, chdir */
+#define _XOPEN_SOURCE 700         /* realpath */
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "bearing_cli.h"
+#include "cli.h"
+#include "crankfilm/mechanism.h"   /* CF_PI */
+#include "crankfilm/output.h"
+
+const char cli_bearing_usage[] =
+    "usage: crankfilm bearing [FILE.ini] [OPTIONS]\n"
+    "\n"
+    "Steady-state analysis of a journal bearing: for a journal turning steadily\n"
+    "at a speed N with its centre still, the quantities of the classical design\n"
+    "charts, as CSV on stdout (or -o FILE), one row per operating point:\n"
+    "  eps, Sommerfeld number S = (R/c)^2 mu N / P with P = W / (2 R L),\n"
+    "  attitude angle [deg], friction variable (R/c) f, flow variable\n"
+    "  Q_s / (R c N L), P / p_max, then W, p_max, h_min and more\n"
+    "  (docs/bearing.md lists every column).\n"
+    "Values take units (9.5mm, 0.4Pa.s, 50rev/s, 3000rpm); a plain number is SI.\n"
+    "FILE.ini may give the same keys in [bearing], [film] and [operating];\n"
+    "options override it.\n"
+    "\n"
+    "bearing (all required):\n"
+    "  --radius R            journal radius, e.g. 9.5mm\n"
+    "  --length L            bearing length, e.g. 40mm\n"
+    "  --clearance C         radial clearance, e.g. 0.5mm\n"
+    "  --viscosity MU        dynamic viscosity, e.g. 0.4Pa.s\n"
+    "operating point (required: speed, and eps or load):\n"
+    "  --speed N             journal speed, e.g. 50rev/s or 3000rpm (plain: rad/s)\n"
+    "  --eps LIST            eccentricity ratios in (0, 1): 0.5, 0.1,0.5,0.9, a range\n"
+    "                        0.1..0.9:9 (9 values) or 0.01..0.9:log:10\n"
+    "  --load LIST           the inverse problem: loads W (e.g. 500N, or a list),\n"
+    "                        each solved for its eps (to 1e-12) and attitude angle\n"
+    "film model:\n"
+    "  --model M             short (Ocvirk, default), long (Sommerfeld) or fvm\n"
+    "                        (finite-length, finite volumes)\n"
+    "  --cavitation C        gumbel (default), reynolds or jfo (fvm only; jfo is\n"
+    "                        solved quasi-steady, dt = 0, and needs a supply)\n"
+    "  --grid NAxNZ          fvm grid and pressure-field grid (default 72x24)\n"
+    "  --tolerance T         cavitation iteration tolerance (default 1e-10)\n"
+    "  --max-iterations K    cavitation iteration limit (default 200)\n"
+    "  --supply-angle A --supply-width W --supply-axial Z --supply-pressure P\n"
+    "                        an oil supply hole or groove, all four (fvm only):\n"
+    "                        centre angle from +x, angular and axial widths\n"
+    "                        (Z >= L: a groove along the bearing), gauge pressure\n"
+    "output:\n"
+    "  -o, --output FILE     write the table to FILE instead of stdout\n"
+    "  --pressure-csv FILE   the pressure field of the one operating point:\n"
+    "                        alpha_deg [deg], z_mm [mm], p [Pa]\n"
+    "  --pressure-map FILE.png  draw it with gnuplot (FILE.gp beside it, and\n"
+    "                        FILE.csv unless --pressure-csv names the data)\n"
+    "  -q, --quiet           errors only;  -v, --verbose  solver statistics on stderr\n"
+    "\n"
+    "example:\n"
+    "  crankfilm bearing --radius 9.5mm --length 40mm --clearance 0.5mm \\\n"
+    "      --viscosity 0.4Pa.s --speed 50rev/s --eps 0.1..0.9:9\n"
+    "\n"
+    "Exit codes: 0 ok; 1 a point failed or did not converge, or a file could not\n"
+    "be written; 2 bad input.\n";
+
+enum { OPT_MAP = 1, OPT_CSV, OPT_OUTPUT, OPT_HELP, OPT_QUIET, OPT_VERBOSE };
+
+static const cli_option bearing_options[] = {
+    {"--radius", NULL, CF_BKEY_RADIUS, 0, 1, "9.5mm"},
+    {"--length", NULL, CF_BKEY_LENGTH, 0, 1, "40mm"},
+    {"--clearance", NULL, CF_BKEY_CLEARANCE, 0, 1, "0.5mm"},
+    {"--viscosity", NULL, CF_BKEY_VISCOSITY, 0, 1, "0.4Pa.s"},
+    {"--model", NULL, CF_BKEY_MODEL, 0, 1, "short"},
+    {"--cavitation", NULL, CF_BKEY_CAVITATION, 0, 1, "gumbel"},
+    {"--grid", NULL, CF_BKEY_GRID, 0, 1, "72x24"},
+    {"--tolerance", NULL, CF_BKEY_TOLERANCE, 0, 1, "1e-10"},
+    {"--max-iterations", NULL, CF_BKEY_MAX_ITERATIONS, 0, 1, "200"},
+    {"--supply-angle", NULL, CF_BKEY_SUPPLY_ANGLE, 0, 1, "90deg"},
+    {"--supply-width", NULL, CF_BKEY_SUPPLY_WIDTH, 0, 1, "20deg"},
+    {"--supply-axial", NULL, CF_BKEY_SUPPLY_AXIAL, 0, 1, "4mm"},
+    {"--supply-pressure", NULL, CF_BKEY_SUPPLY_PRESSURE, 0, 1, "2bar"},
+    {"--speed", NULL, CF_BKEY_SPEED, 0, 1, "50rev/s"},
+    {"--eps", NULL, CF_BKEY_EPS, 0, 1, "0.1..0.9:9"},
+    {"--load", NULL, CF_BKEY_LOAD, 0, 1, "500N"},
+    {"--pressure-map", NULL, -1, OPT_MAP, 1, "map.png"},
+    {"--pressure-csv", NULL, -1, OPT_CSV, 1, "field.csv"},
+    {"--output", "-o", -1, OPT_OUTPUT, 1, "chart.csv"},
+    {"--help", "-h", -1, OPT_HELP, 0, NULL},
+    {"--quiet", "-q", -1, OPT_QUIET, 0, NULL},
+    {"--verbose", "-v", -1, OPT_VERBOSE, 0, NULL},
+};
+#define NOPTIONS (sizeof bearing_options / sizeof bearing_options[0])
+
+/* --------------------------------------------------------- pressure map */
+
+/* A path's folder ("." if none) and its last part. */
+static char *folder_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return strdup(".");
+    size_t n = slash == path ? 1 : (size_t)(slash - path);
+    char *d = malloc(n + 1);
+    if (d) {
+        memcpy(d, path, n);
+        d[n] = '\0';
+    }
+    return d;
+}
+
+static const char *base_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* path with its ".png" (if any) replaced by `ext`. */
+static char *sibling(const char *path, const char *ext)
+{
+    size_t n = strlen(path);
+    if (n > 4 && !strcmp(path + n - 4, ".png"))
+        n -= 4;
+    char *s = malloc(n + strlen(ext) + 1);
+    if (s) {
+        memcpy(s, path, n);
+        strcpy(s + n, ext);
+    }
+    return s;
+}
+
+/* A gnuplot single-quoted string: '' stands for one quote. */
+static int put_quoted(FILE *f, const char *s)
+{
+    if (fputc('\'', f) == EOF)
+        return -1;
+    for (; *s; ++s)
+        if ((*s == '\'' && fputc('\'', f) == EOF) || fputc(*s, f) == EOF)
+            return -1;
+    return fputc('\'', f) == EOF ? -1 : 0;
+}
+
+/* Runs `gnuplot script` in `folder`: its exit status, 127 if gnuplot could
+ * not be started, -1 if fork or wait failed. */
+static int run_gnuplot(const char *folder, const char *script)
+{
+    fflush(stdout);
+    fflush(stderr);
+    pid_t pid = fork();
+    if (pid < 0)
+        return -1;
+    if (pid == 0) {
+        if (chdir(folder) != 0)
+            _exit(126);
+        execlp("gnuplot", "gnuplot", script, (char *)NULL);
+        _exit(127);
+    }
+    int status;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/* Writes PNG.gp (reading `data`, already written) and runs it. 0 or -1. */
+static int draw_map(const char *png, const char *data, const cf_bearing_resolved *r,
+                    const cf_bearing_point *pt, int quiet)
+{
+    int rc = -1;
+    char *script = sibling(png, ".gp"), *png_dir = folder_of(png), *data_dir = folder_of(data);
+    char *data_abs = NULL;
+    cf_atomic_file *f = NULL;
+    cf_error err;
+    cf_error_clear(&err);
+    if (!script || !png_dir || !data_dir) {
+        fprintf(stderr, "crankfilm bearing: out of memory\n");
+        goto done;
+    }
+    /* gnuplot runs in the PNG's folder: name the data from there. */
+    const char *data_ref = base_of(data);
+    if (strcmp(png_dir, data_dir) != 0) {
+        data_abs = realpath(data, NULL);
+        if (!data_abs) {
+            fprintf(stderr, "crankfilm bearing: %s: %s\n", data, strerror(errno));
+            goto done;
+        }
+        data_ref = data_abs;
+    }
+    if (cf_atomic_open(png_dir, base_of(script), &f, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+        goto done;
+    }
+    FILE *s = cf_atomic_stream(f);
+    const double deg = 180.0 / CF_PI, half_mm = 500.0 * r->bearing.length;
+    fprintf(s,
+            "# Pressure field of one steady operating point, from crankfilm bearing.\n"
+            "# Rerun in this folder with: gnuplot %s\n"
+            "# The pin is displaced along +x (alpha = 0), where the film is thinnest.\n"
+            "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+            "    set terminal pngcairo size 1000,600\n"
+            "} else {\n"
+            "    set terminal png size 1000,600\n"
+            "}\n"
+            "set output ", base_of(script));
+    put_quoted(s, base_of(png));
+    fprintf(s,
+            "\nset datafile separator comma\n"
+            "set datafile columnheaders\n"
+            "set title '%s film (%s): eps = %.4g, attitude %.4g deg, W = %.5g N, "
+            "N = %.5g rev/s, p_{max} = %.4g MPa'\n"
+            "set xlabel 'alpha [deg] from +x, the line of centres (thinnest film at 0)'\n"
+            "set ylabel 'z [mm]'\n"
+            "set cblabel 'p [MPa]'\n"
+            "# alpha from -180 to 180 deg, so that the pressure hump around the\n"
+            "# thinnest film is drawn whole: the data (0 to 360) twice, once shifted.\n"
+            "set xrange [-180:180]\n"
+            "set yrange [%.10g:%.10g]\n"
+            "set xtics 45\n"
+            "set palette rgbformulae 33,13,10\n"
+            "plot ",
+            r->type->name, cf_cavitation_name(r->options.cavitation), pt->eccentricity_ratio,
+            pt->attitude * deg, pt->load, fabs(r->journal_speed) / (2 * CF_PI),
+            pt->film.p_max / 1e6, -half_mm, half_mm);
+    put_quoted(s, data_ref);
+    fprintf(s, " using ($1 - 360):2:($3/1e6) with image notitle, \\\n     ");
+    put_quoted(s, data_ref);
+    fprintf(s, " using 1:2:($3/1e6) with image notitle\n");
+    if (cf_atomic_commit(f, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+        goto done;
+    }
+    int status = run_gnuplot(png_dir, base_of(script));
+    if (status == 127) {
+        fprintf(stderr, "crankfilm bearing: gnuplot not found; the script is %s (install "
+                "gnuplot, e.g. with scripts/install-deps.sh, and run it there)\n", script);
+        goto done;
+    }
+    if (status != 0) {
+        fprintf(stderr, "crankfilm bearing: gnuplot failed on %s\n", script);
+        goto done;
+    }
+    if (!quiet)
+        fprintf(stderr, "wrote %s (script %s)\n", png, script);
+    rc = 0;
+done:
+    free(script);
+    free(png_dir);
+    free(data_dir);
+    free(data_abs);
+    return rc;
+}
+
+/* ------------------------------------------------------------- command */
+
+int cli_bearing(int argc, char **argv, int command_index)
+{
+    cli_parsed parsed;
+    if (cli_parse_options("bearing", bearing_options, NOPTIONS, argc, argv, command_index,
+                          &parsed) != 0)
+        return CLI_EXIT_USAGE;
+    const char *map = NULL, *csv = NULL, *output = NULL;
+    int help = 0, quiet = 0, verbose = 0;
+    for (size_t k = 0; k < parsed.count; ++k) {
+        switch (parsed.given[k].option->id) {
+        case OPT_MAP: map = parsed.given[k].value; break;
+        case OPT_CSV: csv = parsed.given[k].value; break;
+        case OPT_OUTPUT: output = parsed.given[k].value; break;
+        case OPT_HELP: help = 1; break;
+        case OPT_QUIET: quiet = 1; break;
+        case OPT_VERBOSE: verbose = 1; break;
+        default: break;
+        }
+    }
+    if (help) {
+        cli_parsed_free(&parsed);
+        fputs(cli_bearing_usage, stdout);
+        return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
+    }
+
+    int code = CLI_EXIT_USAGE;
+    cf_units *units = NULL;
+    cf_bearing_input *input = NULL;
+    cf_film *film = NULL;
+    cf_bearing_steady *steady = NULL;
+    cf_atomic_file *table_file = NULL;
+    char *map_csv = NULL;
+    cf_error err;
+    cf_error_clear(&err);
+
+    if (parsed.npositional > 1) {
+        fprintf(stderr, "crankfilm bearing: one bearing file at most (got '%s' and '%s')\n",
+                parsed.positional[0], parsed.positional[1]);
+        goto done;
+    }
+    if (cf_units_create(&units, &err) != CF_OK ||
+        cf_bearing_input_create(units, &input, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+        goto done;
+    }
+    if (parsed.npositional == 1 &&
+        cf_bearing_input_load(input, parsed.positional[0], &err) != CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+        goto done;
+    }
+    if (cli_apply_key_options("bearing", &parsed, input) != 0)
+        goto done;
+    static const cf_bearing_key required[] = {CF_BKEY_RADIUS, CF_BKEY_LENGTH,
+                                              CF_BKEY_CLEARANCE, CF_BKEY_VISCOSITY,
+                                              CF_BKEY_SPEED};
+    if (cli_require_keys("bearing", bearing_options, NOPTIONS, input, required,
+                         sizeof required / sizeof required[0]) != 0)
+        goto done;
+    if (!cf_bearing_input_has(input, CF_BKEY_EPS) && !cf_bearing_input_has(input, CF_BKEY_LOAD)) {
+        fprintf(stderr, "crankfilm bearing: give the eccentricity ratios to tabulate (e.g. "
+                "--eps 0.1..0.9:9) or the loads to find them for (e.g. --load 500N)\n");
+        goto done;
+    }
+    cf_bearing_resolved r;
+    if (cf_bearing_input_resolve(input, CF_BNEED_BEARING | CF_BNEED_OPERATING, &r, &err) !=
+        CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+        goto done;
+    }
+    size_t npoints = r.n_eps + r.n_loads;
+    if ((map || csv) && npoints != 1) {
+        fprintf(stderr, "crankfilm bearing: %s draws one operating point: give one "
+                "eccentricity ratio or one load (got %zu points, from %s)\n",
+                map ? "--pressure-map" : "--pressure-csv", npoints,
+                cf_bearing_input_source(input, r.n_eps ? CF_BKEY_EPS : CF_BKEY_LOAD));
+        goto done;
+    }
+    if (map && !csv) {
+        map_csv = sibling(map, ".csv");
+        if (!map_csv) {
+            fprintf(stderr, "crankfilm bearing: out of memory\n");
+            goto done;
+        }
+        if (!strcmp(map_csv, map)) {
+            fprintf(stderr, "crankfilm bearing: --pressure-map '%s': expected a .png file "
+                    "name\n", map);
+            goto done;
+        }
+        csv = map_csv;
+    }
+    r.options.store_fields = map || csv;
+    if (cf_bearing_input_create_film(input, &r, &film, &err) != CF_OK ||
+        cf_bearing_steady_create(film, r.journal_speed, &steady, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+        goto done;
+    }
+    /* Without a supply, the steady mass-conserving film is emptied by its
+     * own side leakage (docs/film.md): the chart would be of no film. */
+    if (r.options.cavitation == CF_CAVITATION_JFO && !r.options.supply.enabled) {
+        fprintf(stderr, "crankfilm bearing: %s: a steady mass-conserving film without an oil "
+                "supply is emptied by its own side leakage, so it carries no load: give a "
+                "supply (--supply-angle, --supply-width, --supply-axial, --supply-pressure) "
+                "or use --cavitation reynolds\n",
+                cf_bearing_input_source(input, CF_BKEY_CAVITATION));
+        goto done;
+    }
+
+    /* From here on the input is good: failures are the computation's. */
+    code = CLI_EXIT_RUN_FAILED;
+    FILE *out = stdout;
+    if (output) {
+        char *dir = folder_of(output);
+        cf_status st = dir ? cf_atomic_open(dir, base_of(output), &table_file, &err)
+                           : cf_error_set(&err, CF_ERR_NOMEM, "out of memory");
+        free(dir);
+        if (st != CF_OK) {
+            fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+            goto done;
+        }
+        out = cf_atomic_stream(table_file);
+    }
+    if (cf_bearing_table_write_header(out, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm bearing: %s: %s\n", output ? output : "stdout", err.message);
+        goto done;
+    }
+    double start = cli_wall_seconds();
+    int unconverged = 0;
+    cf_bearing_point pt;
+    for (size_t k = 0; k < npoints; ++k) {
+        cf_status st = k < r.n_eps ? cf_bearing_steady_at(steady, r.eps[k], &pt, &err)
+                                   : cf_bearing_steady_for_load(steady, r.loads[k - r.n_eps],
+                                                                &pt, &err);
+        if (st != CF_OK) {
+            fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+            goto done;
+        }
+        if (!pt.film.converged) {
+            ++unconverged;
+            fprintf(stderr, "crankfilm bearing: warning: the %s film's cavitation iteration "
+                    "did not converge at eps = %.9g (%ld iterations); the row says "
+                    "converged = 0\n", r.type->name, pt.eccentricity_ratio,
+                    pt.film.iterations);
+        }
+        if (verbose && k >= r.n_eps) {
+            char b1[32], b2[32];
+            fprintf(stderr, "load %s N: eps %s after %ld root-finding solves\n",
+                    cli_num(b1, sizeof b1, pt.load, 6),
+                    cli_num(b2, sizeof b2, pt.eccentricity_ratio, 12),
+                    cf_bearing_steady_root_iterations(steady));
+        }
+        if (cf_bearing_table_write_point(out, &pt, &err) != CF_OK) {
+            fprintf(stderr, "crankfilm bearing: %s: %s\n", output ? output : "stdout",
+                    err.message);
+            goto done;
+        }
+    }
+    double wall = cli_wall_seconds() - start;
+    if (table_file) {
+        cf_status st = cf_atomic_commit(table_file, &err);
+        table_file = NULL;
+        if (st != CF_OK) {
+            fprintf(stderr, "crankfilm bearing: %s\n", err.message);
+            goto done;
+        }
+        if (!quiet)
+            fprintf(stderr, "wrote %s (%zu row%s)\n", output, npoints, npoints == 1 ? "" : "s");
+    } else if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "crankfilm bearing: writing the table to stdout failed: %s\n",
+                strerror(errno));
+        goto done;
+    }
+    if (csv) {
+        if (cli_write_fields("bearing", film, csv) != 0)
+            goto done;
+        if (!quiet)
+            fprintf(stderr, "wrote %s\n", csv);
+    }
+    if (map && draw_map(map, csv, &r, &pt, quiet) != 0)
+        goto done;
+    if (verbose) {
+        char b[6][32];
+        const cf_bearing *b0 = &r.bearing;
+        fprintf(stderr,
+                "%s film (%s, grid %zux%zu): R %s m, L %s m, c %s m, mu %s Pa.s, N %s rev/s\n"
+                "%zu point%s, %ld film solves, %s s\n",
+                r.type->name, cf_cavitation_name(r.options.cavitation), r.options.n_alpha,
+                r.options.n_z, cli_num(b[0], sizeof b[0], b0->radius, 6),
+                cli_num(b[1], sizeof b[1], b0->length, 6),
+                cli_num(b[2], sizeof b[2], b0->clearance, 6),
+                cli_num(b[3], sizeof b[3], b0->viscosity, 6),
+                cli_num(b[4], sizeof b[4], r.journal_speed / (2 * CF_PI), 6), npoints,
+                npoints == 1 ? "" : "s",
+                cf_bearing_steady_solves(steady), cli_num(b[5], sizeof b[5], wall, 3));
+    }
+    code = unconverged ? CLI_EXIT_RUN_FAILED : CLI_EXIT_OK;
+
+done:
+    cf_atomic_discard(table_file);
+    cf_bearing_steady_free(steady);
+    cf_film_free(film);
+    cf_bearing_input_free(input);
+    cf_units_free(units);
+    cli_parsed_free(&parsed);
+    free(map_csv);
+    return code;
+}
