@@ -6,6 +6,7 @@
 
 #include "crankfilm/output.h"
 #include "crankfilm/version.h"
+#include "output_internal.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -464,122 +465,130 @@ const char *cf_run_outcome_name(cf_status status)
 
 /* cJSON writes NaN as null already; doing it here says so on purpose: a
  * quantity that has no value (no samples, a zero mean) is null. */
-static int add_number(cJSON *obj, const char *key, double value)
+int cf_json_number(cJSON *obj, const char *key, double value)
 {
     cJSON *item = isfinite(value) ? cJSON_CreateNumber(value) : cJSON_CreateNull();
     return item && cJSON_AddItemToObject(obj, key, item);
 }
 
-static int add_string(cJSON *obj, const char *key, const char *value)
+int cf_json_string(cJSON *obj, const char *key, const char *value)
 {
     cJSON *item = value ? cJSON_CreateString(value) : cJSON_CreateNull();
     return item && cJSON_AddItemToObject(obj, key, item);
 }
 
-static int add_long(cJSON *obj, const char *key, long value)
+int cf_json_long(cJSON *obj, const char *key, long value)
 {
     return cJSON_AddNumberToObject(obj, key, (double)value) != NULL;
 }
 
-static cJSON *add_object(cJSON *parent, const char *key)
+cJSON *cf_json_object(cJSON *parent, const char *key)
 {
-    return cJSON_AddObjectToObject(parent, key);
+    return parent ? cJSON_AddObjectToObject(parent, key) : NULL;
 }
 
 /* {"<quantity>_<unit>": v, "theta_deg": a, "t_s": t} */
-static int add_peak(cJSON *parent, const char *key, const char *value_key,
-                    const cf_peak *p)
+int cf_json_peak(cJSON *parent, const char *key, const char *value_key, const cf_peak *p)
 {
-    cJSON *o = add_object(parent, key);
-    return o && add_number(o, value_key, p->value) &&
-           add_number(o, "theta_deg", p->theta_deg) && add_number(o, "t_s", p->t);
+    cJSON *o = cf_json_object(parent, key);
+    return o && cf_json_number(o, value_key, p->value) &&
+           cf_json_number(o, "theta_deg", p->theta_deg) && cf_json_number(o, "t_s", p->t);
 }
 
 static int add_speed(cJSON *o, const cf_speed_stats *s)
 {
-    return add_number(o, "min_rad_s", s->min) && add_number(o, "max_rad_s", s->max) &&
-           add_number(o, "mean_rad_s", s->mean) &&
-           add_number(o, "mean_rpm", s->mean * (60.0 / (2 * CF_PI))) &&
-           add_number(o, "fluctuation", s->fluctuation);
+    return cf_json_number(o, "min_rad_s", s->min) && cf_json_number(o, "max_rad_s", s->max) &&
+           cf_json_number(o, "mean_rad_s", s->mean) &&
+           cf_json_number(o, "mean_rpm", s->mean * (60.0 / (2 * CF_PI))) &&
+           cf_json_number(o, "fluctuation", s->fluctuation);
 }
 
-static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_info *info)
+int cf_json_run(cJSON *root, cf_status status, const char *message, const cf_run_end *end,
+                const cf_run_stats *stats)
 {
-    int ok = add_string(root, "crankfilm_version", cf_version());
+    int ok = cf_json_string(root, "status", cf_run_outcome_name(status)) &&
+             cf_json_string(root, "cf_status", cf_status_name(status)) &&
+             cf_json_string(root, "message", message ? message : "");
 
-    cJSON *c = add_object(root, "case");
-    ok = ok && c && add_string(c, "file", info->case_file) &&
-         add_string(c, "title", info->title);
-
-    ok = ok && add_string(root, "status", cf_run_outcome_name(info->status)) &&
-         add_string(root, "cf_status", cf_status_name(info->status)) &&
-         add_string(root, "message", info->message ? info->message : "");
-
-    if (info->end) {
-        cJSON *e = add_object(root, "stop");
-        ok = ok && e && add_number(e, "t_s", info->end->t) &&
-             add_number(e, "theta_rad", info->end->theta) &&
-             add_number(e, "theta_deg", info->end->theta * (180.0 / CF_PI)) &&
-             add_number(e, "revolutions", info->end->revolutions);
+    if (end) {
+        cJSON *e = cf_json_object(root, "stop");
+        ok = ok && e && cf_json_number(e, "t_s", end->t) &&
+             cf_json_number(e, "theta_rad", end->theta) &&
+             cf_json_number(e, "theta_deg", end->theta * (180.0 / CF_PI)) &&
+             cf_json_number(e, "revolutions", end->revolutions);
     } else {
         ok = ok && cJSON_AddNullToObject(root, "stop");
     }
 
-    if (info->stats) {
-        const cf_run_stats *s = info->stats;
-        cJSON *g = add_object(root, "integrator");
-        ok = ok && g && add_long(g, "steps", s->steps) &&
-             add_long(g, "rhs_evals", s->rhs_evals) &&
-             add_long(g, "jac_evals", s->jac_evals) &&
-             add_long(g, "lin_setups", s->lin_setups) &&
-             add_long(g, "nonlin_iters", s->nonlin_iters) &&
-             add_long(g, "nonlin_conv_fails", s->nonlin_conv_fails) &&
-             add_long(g, "err_test_fails", s->err_test_fails) &&
-             add_long(g, "root_evals", s->root_evals) &&
-             add_long(g, "samples", s->samples) &&
-             add_number(g, "wall_s", s->wall_seconds);
+    if (stats) {
+        const cf_run_stats *s = stats;
+        cJSON *g = cf_json_object(root, "integrator");
+        ok = ok && g && cf_json_long(g, "steps", s->steps) &&
+             cf_json_long(g, "rhs_evals", s->rhs_evals) &&
+             cf_json_long(g, "jac_evals", s->jac_evals) &&
+             cf_json_long(g, "lin_setups", s->lin_setups) &&
+             cf_json_long(g, "nonlin_iters", s->nonlin_iters) &&
+             cf_json_long(g, "nonlin_conv_fails", s->nonlin_conv_fails) &&
+             cf_json_long(g, "err_test_fails", s->err_test_fails) &&
+             cf_json_long(g, "root_evals", s->root_evals) &&
+             cf_json_long(g, "samples", s->samples) &&
+             cf_json_number(g, "wall_s", s->wall_seconds);
     } else {
         ok = ok && cJSON_AddNullToObject(root, "integrator");
     }
+    return ok;
+}
 
-    cJSON *r = add_object(root, "results");
-    ok = ok && r && add_long(r, "samples", m->samples) &&
-         add_number(r, "t_first_s", m->t_first) && add_number(r, "t_last_s", m->t_last);
+int cf_json_ideal_results(cJSON *r, const cf_ideal_summary *m)
+{
+    int ok = r && cf_json_long(r, "samples", m->samples) &&
+             cf_json_number(r, "t_first_s", m->t_first) && cf_json_number(r, "t_last_s", m->t_last);
 
-    cJSON *dt = r ? add_object(r, "drive_torque") : NULL;
-    ok = ok && dt && add_peak(dt, "peak", "abs_Nm", &m->drive_torque_peak) &&
-         add_number(dt, "min_Nm", m->drive_torque_min) &&
-         add_number(dt, "max_Nm", m->drive_torque_max) &&
-         add_number(dt, "mean_Nm", m->drive_torque_mean);
-    ok = ok && add_number(r, "drive_power_mean_W", m->drive_power_mean);
+    cJSON *dt = r ? cf_json_object(r, "drive_torque") : NULL;
+    ok = ok && dt && cf_json_peak(dt, "peak", "abs_Nm", &m->drive_torque_peak) &&
+         cf_json_number(dt, "min_Nm", m->drive_torque_min) &&
+         cf_json_number(dt, "max_Nm", m->drive_torque_max) &&
+         cf_json_number(dt, "mean_Nm", m->drive_torque_mean);
+    ok = ok && cf_json_number(r, "drive_power_mean_W", m->drive_power_mean);
 
-    cJSON *re = r ? add_object(r, "reactions") : NULL;
-    ok = ok && re && add_peak(re, "o", "peak_N", &m->reaction_o_peak) &&
-         add_peak(re, "a", "peak_N", &m->reaction_a_peak) &&
-         add_peak(re, "b", "peak_N", &m->reaction_b_peak) &&
-         add_peak(re, "guide_normal", "peak_N", &m->guide_normal_peak);
+    cJSON *re = r ? cf_json_object(r, "reactions") : NULL;
+    ok = ok && re && cf_json_peak(re, "o", "peak_N", &m->reaction_o_peak) &&
+         cf_json_peak(re, "a", "peak_N", &m->reaction_a_peak) &&
+         cf_json_peak(re, "b", "peak_N", &m->reaction_b_peak) &&
+         cf_json_peak(re, "guide_normal", "peak_N", &m->guide_normal_peak);
 
-    ok = ok && r && add_peak(r, "slider_acceleration", "peak_abs_m_s2",
+    ok = ok && r && cf_json_peak(r, "slider_acceleration", "peak_abs_m_s2",
                              &m->slider_acceleration_peak);
 
-    cJSON *sp = r ? add_object(r, "crank_speed") : NULL;
-    cJSON *whole = sp ? add_object(sp, "whole_run") : NULL;
+    cJSON *sp = r ? cf_json_object(r, "crank_speed") : NULL;
+    cJSON *whole = sp ? cf_json_object(sp, "whole_run") : NULL;
     ok = ok && whole && add_speed(whole, &m->speed);
     if (m->has_last_revolution) {
-        cJSON *lr = sp ? add_object(sp, "last_revolution") : NULL;
-        ok = ok && lr && add_long(lr, "index", m->last_revolution_index) &&
-             add_number(lr, "t_start_s", m->last_revolution_t_start) &&
-             add_number(lr, "t_end_s", m->last_revolution_t_end) &&
+        cJSON *lr = sp ? cf_json_object(sp, "last_revolution") : NULL;
+        ok = ok && lr && cf_json_long(lr, "index", m->last_revolution_index) &&
+             cf_json_number(lr, "t_start_s", m->last_revolution_t_start) &&
+             cf_json_number(lr, "t_end_s", m->last_revolution_t_end) &&
              add_speed(lr, &m->last_revolution_speed);
     } else {
         ok = ok && sp && cJSON_AddNullToObject(sp, "last_revolution");
     }
 
-    cJSON *en = r ? add_object(r, "energy") : NULL;
-    ok = ok && en && add_number(en, "residual_max_abs_J", m->energy_residual_max) &&
-         add_number(en, "residual_max_t_s", m->energy_residual_t) &&
-         add_number(en, "kinetic_max_J", m->kinetic_max);
+    cJSON *en = r ? cf_json_object(r, "energy") : NULL;
+    ok = ok && en && cf_json_number(en, "residual_max_abs_J", m->energy_residual_max) &&
+         cf_json_number(en, "residual_max_t_s", m->energy_residual_t) &&
+         cf_json_number(en, "kinetic_max_J", m->kinetic_max);
     return ok;
+}
+
+static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_info *info)
+{
+    int ok = cf_json_string(root, "crankfilm_version", cf_version());
+
+    cJSON *c = cf_json_object(root, "case");
+    ok = ok && c && cf_json_string(c, "file", info->case_file) &&
+         cf_json_string(c, "title", info->title);
+    ok = ok && cf_json_run(root, info->status, info->message, info->end, info->stats);
+    return ok && cf_json_ideal_results(cf_json_object(root, "results"), m);
 }
 
 cf_status cf_ideal_summary_to_json(const cf_ideal_summary *summary,
@@ -614,17 +623,22 @@ cf_status cf_ideal_summary_write_json(const cf_ideal_summary *summary,
     cf_status st = cf_ideal_summary_to_json(summary, info, &text, err);
     if (st != CF_OK)
         return st;
-    cf_atomic_file *f;
-    st = cf_atomic_open(directory, name, &f, err);
-    if (st == CF_OK) {
-        if (fputs(text, cf_atomic_stream(f)) == EOF ||
-            fputc('\n', cf_atomic_stream(f)) == EOF) {
-            st = write_failed(f, err);
-            cf_atomic_discard(f);
-        } else {
-            st = cf_atomic_commit(f, err);
-        }
-    }
+    st = cf_output_write_text(directory, name, text, err);
     free(text);
     return st;
+}
+
+cf_status cf_output_write_text(const char *directory, const char *name, const char *text,
+                               cf_error *err)
+{
+    cf_atomic_file *f;
+    cf_status st = cf_atomic_open(directory, name, &f, err);
+    if (st != CF_OK)
+        return st;
+    if (fputs(text, cf_atomic_stream(f)) == EOF || fputc('\n', cf_atomic_stream(f)) == EOF) {
+        st = write_failed(f, err);
+        cf_atomic_discard(f);
+        return st;
+    }
+    return cf_atomic_commit(f, err);
 }

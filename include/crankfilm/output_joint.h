@@ -1,0 +1,226 @@
+/*
+ * crankfilm — result files of a clearance-joint run (MODEL.md §7): the
+ * joint time series, the switch log, the summary that compares the joint
+ * with the ideal mechanism, and the pressure fields (fields.h5 and the CSV
+ * exports the plots read).  docs/output.md describes every column, key and
+ * dataset.
+ *
+ * Like output.h, this module knows nothing of the physics beyond the
+ * structs it reads (cf_joint_sample, cf_switch_event, cf_ideal_sample):
+ * simulation -> sample stream -> writers.  Every write is checked; every
+ * file appears under its name only when complete (cf_atomic_file, or for
+ * HDF5 a NAME.partial renamed on success).
+ */
+#ifndef CRANKFILM_OUTPUT_JOINT_H
+#define CRANKFILM_OUTPUT_JOINT_H
+
+#include <stddef.h>
+#include "crankfilm/film.h"
+#include "crankfilm/ideal.h"
+#include "crankfilm/joint.h"
+#include "crankfilm/output.h"
+#include "crankfilm/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------ joint time series */
+
+/* Columns of the joint time-series CSV, each "name [unit]".  The columns
+ * the ideal CSV has too (t, theta, x, drive_torque, reaction_b_x, ...) have
+ * the same names, so a script reads either file. */
+size_t cf_joint_timeseries_column_count(void);
+const char *cf_joint_timeseries_column(size_t index);   /* NULL past the end */
+
+/* As cf_timeseries_write_*: "%.10g", commas, a non-finite value refused
+ * (CF_ERR_NONFINITE naming the column and the time) before anything of the
+ * row is written. */
+cf_status cf_joint_timeseries_write_header(cf_atomic_file *file, cf_error *err);
+cf_status cf_joint_timeseries_write_sample(cf_atomic_file *file,
+                                           const cf_joint_sample *sample,
+                                           cf_error *err);
+
+/* ------------------------------------------------------------ switch log */
+
+/* One row per switch: t, theta_deg, to_mode (0 lubricated, 1 contact),
+ * eps, load, film_push, energy_lost, chatter (0/1), e_x, e_y. */
+cf_status cf_switch_log_write_header(cf_atomic_file *file, cf_error *err);
+cf_status cf_switch_log_write_event(cf_atomic_file *file, const cf_switch_event *event,
+                                    cf_error *err);
+
+/* ------------------------------------------------- the ideal run, kept */
+
+/* What the comparison needs of each ideal sample, in sample order.  Both
+ * runs sample on the same output grid, so sample k of one is compared with
+ * sample k of the other (same crank angle on an angle grid, same time on a
+ * time grid). */
+typedef struct {
+    double t, theta;
+    double x, x_dot, x_ddot;
+    double drive_torque;
+    double reaction_b[2];
+} cf_ideal_point;
+
+typedef struct cf_ideal_trace cf_ideal_trace;
+
+cf_status cf_ideal_trace_create(cf_ideal_trace **trace, cf_error *err);
+void cf_ideal_trace_free(cf_ideal_trace *trace);
+cf_status cf_ideal_trace_add(cf_ideal_trace *trace, const cf_ideal_sample *sample,
+                             cf_error *err);
+size_t cf_ideal_trace_count(const cf_ideal_trace *trace);
+const cf_ideal_point *cf_ideal_trace_at(const cf_ideal_trace *trace, size_t index);
+
+/* ------------------------------------------------------------- summary */
+
+/* The largest |joint - ideal| of a quantity over the compared samples,
+ * where (crank angle mod 360, time) and the two values there. */
+typedef struct {
+    double value;
+    double theta_deg, t;
+    double joint, ideal;
+} cf_difference;
+
+/* An extreme of a film quantity, where in the cycle and where round the
+ * bearing (alpha_deg in [0, 360)). */
+typedef struct {
+    double value;
+    double theta_deg, t, alpha_deg;
+} cf_film_extreme;
+
+typedef struct {
+    /* The joint run's samples seen as a mechanism: sample count, peaks of
+     * drive torque, reactions and slider acceleration, crank speed, and
+     * the energy residual of the whole balance, (T + V) - (T + V)_0 -
+     * (W_drive - W_damping + W_load - W_film - E_switches). */
+    cf_ideal_summary mechanism;
+
+    cf_film_extreme h_min;               /* least film thickness [m] */
+    cf_film_extreme p_max;               /* largest film pressure [Pa] */
+    cf_peak eccentricity_max;            /* largest eps */
+
+    long contact_samples;                /* samples in contact mode */
+    long switches, to_contact, to_lubricated, chatter_switches;
+    double switch_energy_lost;           /* sum over the switch log [J] */
+    double switch_eccentricity_min, switch_eccentricity_max;
+
+    /* Friction: energy the film dissipates per revolution = mean friction
+     * power x revolution period, from the film work W_film. */
+    double friction_energy_run;          /* W_film over the run [J] */
+    double friction_power_mean;          /* W_film / duration [W] */
+    double friction_per_revolution;      /* W_film / revolutions run [J] */
+    int has_last_revolution;
+    double last_revolution_t_start, last_revolution_t_end;
+    double friction_last_revolution;     /* W_film over it [J] */
+    double friction_power_last_revolution;   /* that / its duration [W] */
+    double drive_work;                   /* W_drive over the run [J] */
+
+    /* The comparison with the ideal run, sample k with sample k. */
+    long compared;                       /* samples compared */
+    long grid_mismatches;                /* pairs not on the same grid point */
+    cf_difference x, x_dot, x_ddot, drive_torque, reaction_b;
+    double ideal_x_ddot_peak;            /* max |x_ddot| of the ideal samples compared */
+
+    /* Working state: read the fields above instead. */
+    struct {
+        double theta0, work_film0, work_drive0, t0;
+        long revolution;
+        double rev_t_start, rev_work_film_start;
+        double last_theta, last_t, last_work_film, last_work_drive;
+    } acc;
+} cf_joint_summary;
+
+void cf_joint_summary_init(cf_joint_summary *summary);
+/* trace may be NULL (no comparison); sample k of the joint run is compared
+ * with point k of the trace, if it has one. */
+void cf_joint_summary_add(cf_joint_summary *summary, const cf_joint_sample *sample,
+                          const cf_ideal_trace *trace);
+void cf_joint_summary_add_switch(cf_joint_summary *summary, const cf_switch_event *event);
+void cf_joint_summary_finish(cf_joint_summary *summary);
+
+/* What summary.json of a joint run records besides the summaries. */
+typedef struct {
+    const char *case_file, *title;
+    const char *joint_model;             /* "lubricated", "hybrid" */
+    double critical_eccentricity;        /* NaN for lubricated (written null) */
+    const cf_bearing *bearing;
+    const char *film_model, *cavitation;
+    size_t n_alpha, n_z;
+    /* How the whole run ended: the ideal run's status if it failed or was
+     * interrupted (the joint run then did not start), else the joint's. */
+    cf_status status;
+    const char *message;
+    const char *stopped_in;              /* "ideal", "joint", NULL if completed */
+    int joint_ran;                       /* 0: results/comparison are null */
+    const cf_run_end *end;               /* the joint run's */
+    const cf_joint_stats *stats;
+    /* The ideal run, as its own summary.json would have it. */
+    const cf_ideal_summary *ideal;
+    const cf_summary_info *ideal_info;
+} cf_joint_summary_info;
+
+cf_status cf_joint_summary_to_json(const cf_joint_summary *summary,
+                                   const cf_joint_summary_info *info, char **text,
+                                   cf_error *err);
+cf_status cf_joint_summary_write_json(const cf_joint_summary *summary,
+                                      const cf_joint_summary_info *info,
+                                      const char *directory, const char *name,
+                                      cf_error *err);
+
+/* ---------------------------------------------------- pressure fields */
+
+/* Keeps the pressure fields of the last revolution as samples stream by:
+ * the mid-plane row (the z row nearest 0) of every sample within the last
+ * 360 degrees of crank travel, and the whole field at the sample nearest
+ * each snapshot angle within that revolution.  "The last revolution" is
+ * the last 360 degrees before the last sample added (all of a shorter
+ * run), as in the plots; memory is one revolution of mid-plane rows and
+ * two fields per snapshot angle. */
+typedef struct cf_field_recorder cf_field_recorder;
+
+/* snapshots: crank angles in [0, 2 pi) [rad]; n_alpha x n_z is the film's
+ * grid (cf_film_type.fields layout: alpha fastest, cell centres). */
+cf_status cf_field_recorder_create(const cf_bearing *bearing, size_t n_alpha, size_t n_z,
+                                   const double *snapshots, size_t n_snapshots,
+                                   cf_field_recorder **recorder, cf_error *err);
+void cf_field_recorder_free(cf_field_recorder *recorder);
+
+/* A lubricated sample must carry the film's pressure field on the
+ * recorder's grid (CF_ERR_INVALID otherwise); a contact sample records a
+ * zero field with mode 1. */
+cf_status cf_field_recorder_add(cf_field_recorder *recorder, const cf_joint_sample *sample,
+                                cf_error *err);
+
+/* Mid-plane rows and snapshots as they stand (after the last add). */
+size_t cf_field_recorder_midplane_rows(const cf_field_recorder *recorder);
+size_t cf_field_recorder_midplane_index(const cf_field_recorder *recorder); /* its z row */
+
+typedef struct {
+    const char *film_model, *cavitation;   /* recorded as attributes */
+} cf_field_file_info;
+
+/* DIR/NAME in HDF5 (docs/output.md, "fields.h5"): /grid, /snapshots,
+ * /midplane, every dataset with "units" and "description" attributes.
+ * Written as DIR/NAME.partial and renamed when complete; HDF5's own error
+ * printing is off for the duration. */
+cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *recorder,
+                                       const cf_field_file_info *info,
+                                       const char *directory, const char *name,
+                                       cf_error *err);
+
+/* DIR/NAME as CSV for gnuplot: theta_deg, alpha_deg, p, mode; one block
+ * (blank line between) per sample of the last revolution. */
+cf_status cf_field_recorder_write_midplane_csv(const cf_field_recorder *recorder,
+                                               const char *directory, const char *name,
+                                               cf_error *err);
+
+/* DIR/snapshot-K.csv, K = 1 .. n_snapshots: alpha_deg, z, p (and fraction
+ * for a film that keeps one); one block per z row; a comment line first
+ * says which crank angle and sample it is. */
+cf_status cf_field_recorder_write_snapshot_csvs(const cf_field_recorder *recorder,
+                                                const char *directory, cf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,713 @@
+/*
+ * The pressure fields of the last revolution (output_joint.h): a recorder
+ * fed sample by sample, and its files — fields.h5 (HDF5 C API) and the CSV
+ * exports gnuplot reads (midplane.csv, snapshot-K.csv).
+ *
+ * The last revolution is not known until the run ends (a free crank's
+ * speed, an interruption), so the recorder keeps a sliding window: the
+ * mid-plane rows of the last 360 degrees of crank travel (older rows are
+ * dropped as new ones arrive), and for each snapshot angle the best sample
+ * for the two latest passes of the crank through it — the pass that ends
+ * up inside the final window is one of them.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "crankfilm/output_joint.h"
+
+#include <errno.h>
+#include <hdf5.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "crankfilm/mechanism.h"   /* CF_PI */
+#include "crankfilm/version.h"
+
+#define CF_DEG (180.0 / CF_PI)
+#define CF_TWO_PI (2.0 * CF_PI)
+/* A sample a rounding error short of the window's start is in it (on an
+ * angle grid the first sample of the last revolution lands there). */
+#define CF_WINDOW_TOL 1e-9
+
+typedef struct {
+    double t, theta;
+    int mode;
+} row_info;
+
+/* The best sample for one pass of the crank through a snapshot angle. */
+typedef struct {
+    int used;
+    long pass;          /* the pass: crank angle angle + 2 pi pass */
+    double distance;    /* |theta - (angle + 2 pi pass)| of the sample kept */
+    row_info info;
+    double *pressure;   /* n_alpha x n_z */
+    double *fraction;   /* same, when the film keeps one */
+} snapshot_slot;
+
+typedef struct {
+    double angle;
+    snapshot_slot slot[2];
+} snapshot;
+
+struct cf_field_recorder {
+    cf_bearing bearing;
+    size_t n_alpha, n_z, mid;      /* mid: the z row nearest 0 */
+    int has_fraction;              /* some sample carried a film fraction */
+
+    /* Mid-plane rows: a queue, oldest at `first`. */
+    size_t first, count, capacity;
+    row_info *info;
+    double *rows;                  /* capacity x n_alpha */
+    double *fraction_rows;         /* the same, film fraction (or NULL) */
+
+    size_t n_snapshots;
+    snapshot *snapshots;
+
+    long samples;
+    double last_theta;
+};
+
+static cf_status no_memory(cf_error *err)
+{
+    return cf_error_set(err, CF_ERR_NOMEM, "out of memory recording the pressure fields");
+}
+
+cf_status cf_field_recorder_create(const cf_bearing *bearing, size_t n_alpha, size_t n_z,
+                                   const double *snapshots, size_t n_snapshots,
+                                   cf_field_recorder **recorder, cf_error *err)
+{
+    *recorder = NULL;
+    if (!bearing || n_alpha < 1 || n_z < 1 || (n_snapshots && !snapshots))
+        return cf_error_set(err, CF_ERR_INVALID, "cf_field_recorder_create: bad arguments");
+    if ((double)n_alpha * (double)n_z > 1e8)
+        return cf_error_set(err, CF_ERR_INVALID, "a %zu x %zu field is too large to record", n_alpha, n_z);
+    for (size_t k = 0; k < n_snapshots; ++k)
+        if (!(snapshots[k] >= 0.0 && snapshots[k] < CF_TWO_PI))
+            return cf_error_set(err, CF_ERR_INVALID,
+                                "snapshot angle %.9g rad: expected a crank angle in [0, 2 pi)", snapshots[k]);
+    cf_field_recorder *r = calloc(1, sizeof *r);
+    if (!r)
+        return no_memory(err);
+    r->bearing = *bearing;
+    r->n_alpha = n_alpha;
+    r->n_z = n_z;
+    /* Cell centres z_j = -L/2 + (j + 1/2) L / n_z: row n_z / 2 is the
+     * centre for odd n_z, the first row above it for even n_z. */
+    r->mid = n_z / 2;
+    r->n_snapshots = n_snapshots;
+    r->snapshots = n_snapshots ? calloc(n_snapshots, sizeof *r->snapshots) : NULL;
+    if (n_snapshots && !r->snapshots) {
+        free(r);
+        return no_memory(err);
+    }
+    for (size_t k = 0; k < n_snapshots; ++k) {
+        r->snapshots[k].angle = snapshots[k];
+        for (int i = 0; i < 2; ++i) {
+            r->snapshots[k].slot[i].pressure = calloc(n_alpha * n_z, sizeof(double));
+            if (!r->snapshots[k].slot[i].pressure) {
+                cf_field_recorder_free(r);
+                return no_memory(err);
+            }
+        }
+    }
+    *recorder = r;
+    return CF_OK;
+}
+
+void cf_field_recorder_free(cf_field_recorder *r)
+{
+    if (!r)
+        return;
+    for (size_t k = 0; k < r->n_snapshots; ++k)
+        for (int i = 0; i < 2; ++i) {
+            free(r->snapshots[k].slot[i].pressure);
+            free(r->snapshots[k].slot[i].fraction);
+        }
+    free(r->snapshots);
+    free(r->info);
+    free(r->rows);
+    free(r->fraction_rows);
+    free(r);
+}
+
+/* The first sample with a film fraction switches the fraction record on;
+ * rows and snapshots before it get a full film (1), which is what a film
+ * without one means. */
+static cf_status enable_fraction(cf_field_recorder *r, cf_error *err)
+{
+    size_t nf = r->n_alpha * r->n_z;
+    if (r->capacity) {
+        r->fraction_rows = malloc(r->capacity * r->n_alpha * sizeof(double));
+        if (!r->fraction_rows)
+            return no_memory(err);
+        for (size_t i = 0; i < r->capacity * r->n_alpha; ++i)
+            r->fraction_rows[i] = 1.0;
+    }
+    for (size_t k = 0; k < r->n_snapshots; ++k)
+        for (int i = 0; i < 2; ++i) {
+            double *f = malloc(nf * sizeof *f);
+            if (!f)
+                return no_memory(err);
+            for (size_t j = 0; j < nf; ++j)
+                f[j] = 1.0;
+            r->snapshots[k].slot[i].fraction = f;
+        }
+    r->has_fraction = 1;
+    return CF_OK;
+}
+
+/* Room for one more mid-plane row at the end of the queue. */
+static cf_status reserve_row(cf_field_recorder *r, cf_error *err)
+{
+    size_t na = r->n_alpha;
+    if (r->first > 0 && r->first + r->count == r->capacity) {
+        /* Slide the window back to the start: amortized O(1) per row, as a
+         * row is moved at most once per revolution's worth of rows. */
+        memmove(r->info, r->info + r->first, r->count * sizeof *r->info);
+        memmove(r->rows, r->rows + r->first * na, r->count * na * sizeof *r->rows);
+        if (r->fraction_rows)
+            memmove(r->fraction_rows, r->fraction_rows + r->first * na, r->count * na * sizeof(double));
+        r->first = 0;
+    }
+    if (r->count < r->capacity && r->first + r->count < r->capacity)
+        return CF_OK;
+    size_t grow = r->capacity ? 2 * r->capacity : 512;
+    row_info *info = realloc(r->info, grow * sizeof *info);
+    if (!info)
+        return no_memory(err);
+    r->info = info;
+    double *rows = realloc(r->rows, grow * na * sizeof *rows);
+    if (!rows)
+        return no_memory(err);
+    r->rows = rows;
+    if (r->has_fraction) {
+        double *fr = realloc(r->fraction_rows, grow * na * sizeof *fr);
+        if (!fr)
+            return no_memory(err);
+        r->fraction_rows = fr;
+    }
+    r->capacity = grow;
+    return CF_OK;
+}
+
+/* Copies the sample's field (or zeros, with a full film, in contact). */
+static void copy_field(const cf_field_recorder *r, const cf_joint_sample *s, double *pressure,
+                       double *fraction)
+{
+    size_t nf = r->n_alpha * r->n_z;
+    if (s->mode == CF_MODE_LUBRICATED && s->pressure)
+        memcpy(pressure, s->pressure, nf * sizeof *pressure);
+    else
+        memset(pressure, 0, nf * sizeof *pressure);
+    if (fraction) {
+        if (s->mode == CF_MODE_LUBRICATED && s->fraction)
+            memcpy(fraction, s->fraction, nf * sizeof *fraction);
+        else
+            for (size_t j = 0; j < nf; ++j)
+                fraction[j] = 1.0;
+    }
+}
+
+cf_status cf_field_recorder_add(cf_field_recorder *r, const cf_joint_sample *s, cf_error *err)
+{
+    cf_status st;
+    size_t na = r->n_alpha;
+
+    if (!isfinite(s->theta) || !isfinite(s->t))
+        return cf_error_set(err, CF_ERR_NONFINITE, "pressure fields: a sample with a non-finite time or angle");
+    if (s->mode == CF_MODE_LUBRICATED) {
+        if (!s->pressure)
+            return cf_error_set(err, CF_ERR_INVALID,
+                                "pressure fields: the film gave no pressure field at t = %.10g s (a film "
+                                "model that keeps none, or fields not switched on)",
+                                s->t);
+        if (s->n_alpha != r->n_alpha || s->n_z != r->n_z)
+            return cf_error_set(err, CF_ERR_INVALID,
+                                "pressure fields: the film's field at t = %.10g s is %zu x %zu, not the %zu x %zu "
+                                "grid being recorded",
+                                s->t, s->n_alpha, s->n_z, r->n_alpha, r->n_z);
+        if (s->fraction && !r->has_fraction && (st = enable_fraction(r, err)) != CF_OK)
+            return st;
+    }
+    if (r->samples > 0 && s->theta < r->last_theta)
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "pressure fields: the crank angle went back (%.10g rad after %.10g rad) at t = "
+                            "%.10g s; the last revolution is counted forward",
+                            s->theta, r->last_theta, s->t);
+
+    /* The mid-plane row, then the rows the window has left behind. */
+    if ((st = reserve_row(r, err)) != CF_OK)
+        return st;
+    size_t at = r->first + r->count;
+    r->info[at].t = s->t;
+    r->info[at].theta = s->theta;
+    r->info[at].mode = s->mode == CF_MODE_CONTACT;
+    if (s->mode == CF_MODE_LUBRICATED)
+        memcpy(r->rows + at * na, s->pressure + r->mid * na, na * sizeof(double));
+    else
+        memset(r->rows + at * na, 0, na * sizeof(double));
+    if (r->has_fraction)
+        for (size_t i = 0; i < na; ++i)
+            r->fraction_rows[at * na + i] =
+                s->mode == CF_MODE_LUBRICATED && s->fraction ? s->fraction[r->mid * na + i] : 1.0;
+    ++r->count;
+    while (r->count > 1 && r->info[r->first].theta < s->theta - CF_TWO_PI - CF_WINDOW_TOL) {
+        ++r->first;
+        --r->count;
+    }
+
+    /* Snapshots: the pass of each angle nearest this sample. */
+    for (size_t k = 0; k < r->n_snapshots; ++k) {
+        snapshot *sn = &r->snapshots[k];
+        double passes = (s->theta - sn->angle) / CF_TWO_PI;
+        long pass = (long)floor(passes + 0.5);
+        double distance = fabs(s->theta - (sn->angle + CF_TWO_PI * (double)pass));
+        snapshot_slot *slot = NULL;
+        for (int i = 0; i < 2; ++i)
+            if (sn->slot[i].used && sn->slot[i].pass == pass)
+                slot = &sn->slot[i];
+        if (!slot) {
+            /* A new pass: it replaces the older one kept. */
+            slot = !sn->slot[0].used ? &sn->slot[0]
+                   : !sn->slot[1].used ? &sn->slot[1]
+                   : sn->slot[0].pass < sn->slot[1].pass ? &sn->slot[0] : &sn->slot[1];
+            slot->used = 1;
+            slot->pass = pass;
+            slot->distance = INFINITY;
+        }
+        if (distance < slot->distance) {
+            slot->distance = distance;
+            slot->info.t = s->t;
+            slot->info.theta = s->theta;
+            slot->info.mode = s->mode == CF_MODE_CONTACT;
+            copy_field(r, s, slot->pressure, slot->fraction);
+        }
+    }
+    r->last_theta = s->theta;
+    ++r->samples;
+    return CF_OK;
+}
+
+size_t cf_field_recorder_midplane_rows(const cf_field_recorder *r) { return r->count; }
+size_t cf_field_recorder_midplane_index(const cf_field_recorder *r) { return r->mid; }
+
+/* The slot of snapshot k inside the final window nearest its angle; NULL
+ * when no sample has been recorded. */
+static const snapshot_slot *final_slot(const cf_field_recorder *r, size_t k)
+{
+    const snapshot *sn = &r->snapshots[k];
+    const snapshot_slot *best = NULL;
+    double start = r->last_theta - CF_TWO_PI - CF_WINDOW_TOL;
+    for (int i = 0; i < 2; ++i) {
+        const snapshot_slot *sl = &sn->slot[i];
+        if (!sl->used || sl->info.theta < start)
+            continue;
+        if (!best || sl->distance < best->distance ||
+            (sl->distance == best->distance && sl->info.theta > best->info.theta))
+            best = sl;
+    }
+    /* A run too short for any pass to be in the window still has one. */
+    if (!best)
+        for (int i = 0; i < 2; ++i)
+            if (sn->slot[i].used && (!best || sn->slot[i].distance < best->distance))
+                best = &sn->slot[i];
+    return best;
+}
+
+static double wrap_deg(double theta)
+{
+    double deg = fmod(theta * CF_DEG, 360.0);
+    if (deg < 0)
+        deg += 360.0;
+    if (deg >= 360.0)
+        deg = 0.0;
+    return deg;
+}
+
+/* ------------------------------------------------------------------ HDF5 */
+
+typedef struct {
+    const char *path;     /* for messages */
+    cf_error *err;
+    cf_status status;
+} h5_context;
+
+static int h5_fail(h5_context *h, const char *what)
+{
+    if (h->status == CF_OK)
+        h->status = cf_error_set(h->err, CF_ERR_IO, "writing %s failed: HDF5 could not %s", h->path, what);
+    return -1;
+}
+
+/* A variable-length UTF-8 string attribute: h5py reads it as str,
+ * MATLAB's h5readatt as char. */
+static int h5_string_attribute(h5_context *h, hid_t object, const char *name, const char *value)
+{
+    hid_t type = H5Tcopy(H5T_C_S1), space = -1, attr = -1;
+    int ok = type >= 0 && H5Tset_size(type, H5T_VARIABLE) >= 0 && H5Tset_cset(type, H5T_CSET_UTF8) >= 0;
+    if (ok)
+        ok = (space = H5Screate(H5S_SCALAR)) >= 0;
+    if (ok)
+        ok = (attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0;
+    if (ok)
+        ok = H5Awrite(attr, type, &value) >= 0;
+    if (attr >= 0 && H5Aclose(attr) < 0)
+        ok = 0;
+    if (space >= 0)
+        H5Sclose(space);
+    if (type >= 0)
+        H5Tclose(type);
+    return ok ? 0 : h5_fail(h, "write an attribute");
+}
+
+static int h5_double_attribute(h5_context *h, hid_t object, const char *name, double value)
+{
+    hid_t space = H5Screate(H5S_SCALAR), attr = -1;
+    int ok = space >= 0 &&
+             (attr = H5Acreate2(object, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
+             H5Awrite(attr, H5T_NATIVE_DOUBLE, &value) >= 0;
+    if (attr >= 0 && H5Aclose(attr) < 0)
+        ok = 0;
+    if (space >= 0)
+        H5Sclose(space);
+    return ok ? 0 : h5_fail(h, "write an attribute");
+}
+
+/* A dataset of doubles (or ints) with its units and description. */
+static int h5_dataset(h5_context *h, hid_t group, const char *name, int rank, const hsize_t *dims,
+                      const void *data, int is_int, const char *units, const char *description)
+{
+    hid_t space = H5Screate_simple(rank, dims, NULL), set = -1;
+    hid_t file_type = is_int ? H5T_STD_I32LE : H5T_IEEE_F64LE;
+    hid_t mem_type = is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+    hsize_t n = 1;
+    for (int i = 0; i < rank; ++i)
+        n *= dims[i];
+    int ok = space >= 0 &&
+             (set = H5Dcreate2(group, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) >= 0;
+    /* An empty dataset has nothing to write (and data may be NULL). */
+    if (ok && n > 0)
+        ok = H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+    if (ok)
+        ok = h5_string_attribute(h, set, "units", units) == 0 &&
+             h5_string_attribute(h, set, "description", description) == 0;
+    if (set >= 0 && H5Dclose(set) < 0)
+        ok = 0;
+    if (space >= 0)
+        H5Sclose(space);
+    return ok ? 0 : h5_fail(h, "write a dataset");
+}
+
+static hid_t h5_group(h5_context *h, hid_t file, const char *name, const char *description)
+{
+    hid_t g = H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) {
+        h5_fail(h, "create a group");
+        return -1;
+    }
+    if (h5_string_attribute(h, g, "description", description) != 0) {
+        H5Gclose(g);
+        return -1;
+    }
+    return g;
+}
+
+static int write_grid(h5_context *h, hid_t file, const cf_field_recorder *r)
+{
+    size_t na = r->n_alpha, nz = r->n_z;
+    double *alpha = malloc(na * sizeof *alpha), *z = malloc(nz * sizeof *z);
+    int ok = alpha && z;
+    if (!ok) {
+        h->status = no_memory(h->err);
+    } else {
+        double L = r->bearing.length;
+        for (size_t i = 0; i < na; ++i)
+            alpha[i] = ((double)i + 0.5) * CF_TWO_PI / (double)na;
+        for (size_t j = 0; j < nz; ++j)
+            z[j] = -0.5 * L + ((double)j + 0.5) * L / (double)nz;
+        hid_t g = h5_group(h, file, "grid", "cell centres of the film grid");
+        hsize_t da = na, dz = nz;
+        ok = g >= 0 &&
+             h5_dataset(h, g, "alpha", 1, &da, alpha, 0, "rad",
+                        "circumferential angle in the bearing (slider) frame, from +x, counter-clockwise; "
+                        "alpha_i = (i + 1/2) 2 pi / n_alpha") == 0 &&
+             h5_dataset(h, g, "z", 1, &dz, z, 0, "m",
+                        "axial coordinate, 0 at the bearing's mid-plane; z_j = -L/2 + (j + 1/2) L / n_z") == 0;
+        if (g >= 0 && H5Gclose(g) < 0) {
+            h5_fail(h, "close a group");
+            ok = 0;
+        }
+    }
+    free(alpha);
+    free(z);
+    return ok ? 0 : -1;
+}
+
+static int write_snapshots(h5_context *h, hid_t file, const cf_field_recorder *r)
+{
+    size_t n = r->n_snapshots, nf = r->n_alpha * r->n_z;
+    double *theta = malloc((n ? n : 1) * sizeof *theta), *requested = malloc((n ? n : 1) * sizeof *requested);
+    double *t = malloc((n ? n : 1) * sizeof *t);
+    int *mode = malloc((n ? n : 1) * sizeof *mode);
+    double *p = malloc((n ? n : 1) * nf * sizeof *p);
+    double *f = r->has_fraction ? malloc((n ? n : 1) * nf * sizeof *f) : NULL;
+    int ok = theta && requested && t && mode && p && (f || !r->has_fraction);
+    if (!ok) {
+        h->status = no_memory(h->err);
+        goto done;
+    }
+    for (size_t k = 0; k < n; ++k) {
+        const snapshot_slot *sl = final_slot(r, k);
+        requested[k] = r->snapshots[k].angle * CF_DEG;
+        if (sl) {
+            theta[k] = wrap_deg(sl->info.theta);
+            t[k] = sl->info.t;
+            mode[k] = sl->info.mode;
+            memcpy(p + k * nf, sl->pressure, nf * sizeof *p);
+            if (f)
+                memcpy(f + k * nf, sl->fraction, nf * sizeof *f);
+        } else {
+            /* No sample at all: an empty run.  NaN says "none". */
+            theta[k] = t[k] = NAN;
+            mode[k] = 0;
+            memset(p + k * nf, 0, nf * sizeof *p);
+            if (f)
+                for (size_t j = 0; j < nf; ++j)
+                    f[k * nf + j] = 1.0;
+        }
+    }
+    hid_t g = h5_group(h, file, "snapshots",
+                       "the whole pressure field at the output sample nearest each requested crank angle "
+                       "within the last revolution (the last 360 deg of crank travel)");
+    hsize_t d1 = n, d3[3] = {n, r->n_z, r->n_alpha};
+    ok = g >= 0 &&
+         h5_dataset(h, g, "requested_deg", 1, &d1, requested, 0, "deg",
+                    "the crank angles asked for ([output] snapshots)") == 0 &&
+         h5_dataset(h, g, "theta_deg", 1, &d1, theta, 0, "deg",
+                    "crank angle of the sample used, wrapped to [0, 360)") == 0 &&
+         h5_dataset(h, g, "t", 1, &d1, t, 0, "s", "time of the sample used") == 0 &&
+         h5_dataset(h, g, "mode", 1, &d1, mode, 1, "1",
+                    "joint mode at the sample: 0 lubricated, 1 contact (pressure 0: no film solved)") == 0 &&
+         h5_dataset(h, g, "pressure", 3, d3, p, 0, "Pa",
+                    "gauge film pressure [snapshot][z][alpha] on the /grid cell centres") == 0;
+    if (ok && f)
+        ok = h5_dataset(h, g, "fraction", 3, d3, f, 0, "1",
+                        "film fraction (1 full film, < 1 cavitated) [snapshot][z][alpha]") == 0;
+    if (g >= 0 && H5Gclose(g) < 0) {
+        h5_fail(h, "close a group");
+        ok = 0;
+    }
+done:
+    free(theta);
+    free(requested);
+    free(t);
+    free(mode);
+    free(p);
+    free(f);
+    return ok ? 0 : -1;
+}
+
+static int write_midplane(h5_context *h, hid_t file, const cf_field_recorder *r)
+{
+    size_t n = r->count, na = r->n_alpha;
+    double *theta = malloc((n ? n : 1) * sizeof *theta), *t = malloc((n ? n : 1) * sizeof *t);
+    int *mode = malloc((n ? n : 1) * sizeof *mode);
+    int ok = theta && t && mode;
+    if (!ok) {
+        h->status = no_memory(h->err);
+        goto done;
+    }
+    for (size_t i = 0; i < n; ++i) {
+        theta[i] = r->info[r->first + i].theta * CF_DEG;
+        t[i] = r->info[r->first + i].t;
+        mode[i] = r->info[r->first + i].mode;
+    }
+    hid_t g = h5_group(h, file, "midplane",
+                       "the pressure on the z row nearest the mid-plane at every output sample of the last "
+                       "revolution (the last 360 deg of crank travel)");
+    hsize_t d1 = n, d2[2] = {n, na};
+    const double *rows = n ? r->rows + r->first * na : NULL;
+    double z = -0.5 * r->bearing.length + ((double)r->mid + 0.5) * r->bearing.length / (double)r->n_z;
+    ok = g >= 0 && h5_double_attribute(h, g, "z", z) == 0 &&
+         h5_string_attribute(h, g, "z_units", "m") == 0 &&
+         h5_dataset(h, g, "theta_deg", 1, &d1, theta, 0, "deg",
+                    "crank angle of the sample, not wrapped (as theta_deg in timeseries.csv)") == 0 &&
+         h5_dataset(h, g, "t", 1, &d1, t, 0, "s", "time of the sample") == 0 &&
+         h5_dataset(h, g, "mode", 1, &d1, mode, 1, "1",
+                    "joint mode: 0 lubricated, 1 contact (its pressure row is 0: no film solved)") == 0 &&
+         h5_dataset(h, g, "pressure", 2, d2, rows, 0, "Pa",
+                    "gauge film pressure [sample][alpha] on the z row given by the group's z attribute") == 0;
+    if (ok && r->has_fraction)
+        ok = h5_dataset(h, g, "fraction", 2, d2, n ? r->fraction_rows + r->first * na : NULL, 0, "1",
+                        "film fraction [sample][alpha] on the same row") == 0;
+    if (g >= 0 && H5Gclose(g) < 0) {
+        h5_fail(h, "close a group");
+        ok = 0;
+    }
+done:
+    free(theta);
+    free(t);
+    free(mode);
+    return ok ? 0 : -1;
+}
+
+static char *join(const char *directory, const char *name, const char *suffix)
+{
+    size_t n = strlen(directory) + strlen(name) + strlen(suffix) + 2;
+    char *s = malloc(n);
+    if (s)
+        snprintf(s, n, "%s/%s%s", directory, name, suffix);
+    return s;
+}
+
+cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *r, const cf_field_file_info *info,
+                                       const char *directory, const char *name, cf_error *err)
+{
+    char *path = join(directory, name, ""), *partial = join(directory, name, ".partial");
+    h5_context h = {partial, err, CF_OK};
+    hid_t file = -1;
+    int ok;
+    if (!path || !partial) {
+        free(path);
+        free(partial);
+        return no_memory(err);
+    }
+    /* The library does not print: HDF5's error stack printing is off
+     * while we write, and restored after. */
+    H5E_BEGIN_TRY
+    {
+        errno = 0;
+        file = H5Fcreate(partial, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        ok = file >= 0;
+        if (!ok)
+            h.status = cf_error_set(err, CF_ERR_IO, "cannot create %s (HDF5)%s%s", partial, errno ? ": " : "",
+                                    errno ? strerror(errno) : "");
+        ok = ok &&
+             h5_string_attribute(&h, file, "description",
+                                 "crankfilm pressure fields of the rod-slider pin's oil film, last revolution") ==
+                 0 &&
+             h5_string_attribute(&h, file, "crankfilm_version", cf_version()) == 0 &&
+             h5_string_attribute(&h, file, "film_model", info && info->film_model ? info->film_model : "") == 0 &&
+             h5_string_attribute(&h, file, "cavitation", info && info->cavitation ? info->cavitation : "") == 0 &&
+             h5_double_attribute(&h, file, "radius", r->bearing.radius) == 0 &&
+             h5_double_attribute(&h, file, "length", r->bearing.length) == 0 &&
+             h5_double_attribute(&h, file, "clearance", r->bearing.clearance) == 0 &&
+             h5_double_attribute(&h, file, "viscosity", r->bearing.viscosity) == 0 &&
+             h5_string_attribute(&h, file, "units",
+                                 "radius, length, clearance: m; viscosity: Pa s; each dataset has its own") == 0;
+        ok = ok && write_grid(&h, file, r) == 0 && write_snapshots(&h, file, r) == 0 &&
+             write_midplane(&h, file, r) == 0;
+        /* H5Fclose flushes: a full disk shows here. */
+        if (file >= 0 && H5Fclose(file) < 0 && ok) {
+            h5_fail(&h, "close (flush) the file");
+            ok = 0;
+        }
+    }
+    H5E_END_TRY;
+    if (ok && rename(partial, path) != 0) {
+        ok = 0;
+        h.status = cf_error_set(err, CF_ERR_IO, "cannot rename %s to %s: %s", partial, path, strerror(errno));
+    }
+    if (!ok) {
+        remove(partial);
+        if (h.status == CF_OK)
+            h.status = cf_error_set(err, CF_ERR_IO, "writing %s failed (HDF5)", partial);
+    }
+    free(path);
+    free(partial);
+    return ok ? CF_OK : h.status;
+}
+
+/* ------------------------------------------------------------------ CSV */
+
+static cf_status csv_failed(cf_atomic_file *f, cf_error *err)
+{
+    cf_status st = cf_error_set(err, CF_ERR_IO, "writing %s failed: %s", cf_atomic_partial_path(f),
+                                strerror(errno ? errno : EIO));
+    cf_atomic_discard(f);
+    return st;
+}
+
+cf_status cf_field_recorder_write_midplane_csv(const cf_field_recorder *r, const char *directory,
+                                               const char *name, cf_error *err)
+{
+    cf_atomic_file *f;
+    cf_status st = cf_atomic_open(directory, name, &f, err);
+    if (st != CF_OK)
+        return st;
+    FILE *out = cf_atomic_stream(f);
+    double z = -0.5 * r->bearing.length + ((double)r->mid + 0.5) * r->bearing.length / (double)r->n_z;
+    if (fprintf(out,
+                "# crankfilm mid-plane pressure (z = %.6g m), every sample of the last revolution; one block "
+                "per sample\n"
+                "theta_deg [deg],alpha_deg [deg],p [Pa],mode [1]\n",
+                z) < 0)
+        return csv_failed(f, err);
+    for (size_t i = 0; i < r->count; ++i) {
+        const row_info *ri = &r->info[r->first + i];
+        const double *row = r->rows + (r->first + i) * r->n_alpha;
+        for (size_t a = 0; a < r->n_alpha; ++a) {
+            double alpha = ((double)a + 0.5) * 360.0 / (double)r->n_alpha;
+            double p = row[a] == 0.0 ? 0.0 : row[a];
+            if (!isfinite(p)) {
+                cf_status nst = cf_error_set(err, CF_ERR_NONFINITE, "%s: non-finite pressure at t = %.10g s",
+                                             cf_atomic_path(f), ri->t);
+                cf_atomic_discard(f);
+                return nst;
+            }
+            if (fprintf(out, "%.10g,%.10g,%.10g,%d\n", ri->theta * CF_DEG, alpha, p, ri->mode) < 0)
+                return csv_failed(f, err);
+        }
+        if (fputc('\n', out) == EOF)
+            return csv_failed(f, err);
+    }
+    return cf_atomic_commit(f, err);
+}
+
+cf_status cf_field_recorder_write_snapshot_csvs(const cf_field_recorder *r, const char *directory,
+                                                cf_error *err)
+{
+    for (size_t k = 0; k < r->n_snapshots; ++k) {
+        char name[64];
+        const snapshot_slot *sl = final_slot(r, k);
+        cf_atomic_file *f;
+        snprintf(name, sizeof name, "snapshot-%zu.csv", k + 1);
+        cf_status st = cf_atomic_open(directory, name, &f, err);
+        if (st != CF_OK)
+            return st;
+        FILE *out = cf_atomic_stream(f);
+        int rc;
+        if (sl)
+            rc = fprintf(out,
+                         "# crankfilm pressure field, snapshot %zu of %zu: asked for %.6g deg, sample at "
+                         "theta = %.6g deg (%.6g deg in the revolution), t = %.10g s, mode %s\n",
+                         k + 1, r->n_snapshots, r->snapshots[k].angle * CF_DEG, sl->info.theta * CF_DEG,
+                         wrap_deg(sl->info.theta), sl->info.t, sl->info.mode ? "contact (no film)" : "lubricated");
+        else
+            rc = fprintf(out, "# crankfilm pressure field, snapshot %zu of %zu: asked for %.6g deg, no sample\n",
+                         k + 1, r->n_snapshots, r->snapshots[k].angle * CF_DEG);
+        if (rc < 0 || fprintf(out, r->has_fraction ? "alpha_deg [deg],z [m],p [Pa],fraction [1]\n"
+                                                   : "alpha_deg [deg],z [m],p [Pa]\n") < 0)
+            return csv_failed(f, err);
+        for (size_t j = 0; sl && j < r->n_z; ++j) {
+            double z = -0.5 * r->bearing.length + ((double)j + 0.5) * r->bearing.length / (double)r->n_z;
+            for (size_t a = 0; a < r->n_alpha; ++a) {
+                double alpha = ((double)a + 0.5) * 360.0 / (double)r->n_alpha;
+                double p = sl->pressure[j * r->n_alpha + a];
+                if (p == 0.0)
+                    p = 0.0;
+                rc = r->has_fraction
+                         ? fprintf(out, "%.10g,%.10g,%.10g,%.10g\n", alpha, z, p, sl->fraction[j * r->n_alpha + a])
+                         : fprintf(out, "%.10g,%.10g,%.10g\n", alpha, z, p);
+                if (rc < 0)
+                    return csv_failed(f, err);
+            }
+            if (fputc('\n', out) == EOF)
+                return csv_failed(f, err);
+        }
+        if ((st = cf_atomic_commit(f, err)) != CF_OK)
+            return st;
+    }
+    return CF_OK;
+}

@@ -1,0 +1,32 @@
+/*
+ * What the output modules share and the public headers do not show: the
+ * JSON helpers of summary.json (output.c), used by the joint run's summary
+ * (output_joint.c) so that both files spell their common parts the same.
+ * Each returns non-zero on success, 0 when cJSON ran out of memory.
+ */
+#ifndef CRANKFILM_OUTPUT_INTERNAL_H
+#define CRANKFILM_OUTPUT_INTERNAL_H
+
+#include <cjson/cJSON.h>
+#include "crankfilm/output.h"
+
+/* A number (null when not finite), a string (null when NULL), a count. */
+int cf_json_number(cJSON *obj, const char *key, double value);
+int cf_json_string(cJSON *obj, const char *key, const char *value);
+int cf_json_long(cJSON *obj, const char *key, long value);
+/* A new object under `key`; NULL if parent is NULL or memory ran out. */
+cJSON *cf_json_object(cJSON *parent, const char *key);
+/* {value_key: v, "theta_deg": a, "t_s": t} under `key`. */
+int cf_json_peak(cJSON *parent, const char *key, const char *value_key, const cf_peak *p);
+
+/* "status", "cf_status", "message", "stop" and "integrator" of a run. */
+int cf_json_run(cJSON *root, cf_status status, const char *message, const cf_run_end *end,
+                const cf_run_stats *stats);
+/* The keys of summary.json's "results" for an ideal summary, into r. */
+int cf_json_ideal_results(cJSON *r, const cf_ideal_summary *summary);
+
+/* Writes text and a newline to DIR/NAME atomically. */
+cf_status cf_output_write_text(const char *directory, const char *name, const char *text,
+                               cf_error *err);
+
+#endif
