@@ -36,8 +36,8 @@ const char cli_film_usage[] =
     "  --e-dot VX,VY         its velocity, e.g. 0.01m/s,0 (default 0,0)\n"
     "  --omega W             journal speed relative to the bearing, any sign,\n"
     "                        e.g. 300rad/s or 3000rpm (default 0: pure squeeze)\n"
-    "  --dt T                jfo: time since the film's accepted state (default 0:\n"
-    "                        quasi-steady, from a bearing full of oil)\n"
+    "  --dt T                jfo only: time since the film's accepted state, a\n"
+    "                        bearing full of oil (default 0: quasi-steady)\n"
     "film model:\n"
     "  --model M             short (default), long or fvm\n"
     "  --cavitation C        gumbel (default), reynolds or jfo (fvm only)\n"
@@ -48,7 +48,8 @@ const char cli_film_usage[] =
     "output:\n"
     "  --pressure-csv FILE   the pressure field: alpha_deg [deg], z_mm [mm], p [Pa]\n"
     "                        (and fraction [1] for jfo)\n"
-    "  -q, --quiet           no warnings;  -v, --verbose  solve time on stderr\n"
+    "  -q, --quiet           errors only\n"
+    "  -v, --verbose         iterations and solve time on stderr\n"
     "\n"
     "example:\n"
     "  crankfilm film --radius 9.5mm --length 40mm --clearance 0.5mm \\\n"
@@ -318,6 +319,12 @@ int cli_film(int argc, char **argv, int command_index)
     if (own[OPT_OMEGA] && parse_value(units, own[OPT_OMEGA], own[OPT_OMEGA]->value, NULL,
                                       "rad/s", &in.journal_speed) != 0)
         goto done;
+    if (own[OPT_DT] && r.options.cavitation != CF_CAVITATION_JFO) {
+        fprintf(stderr, "crankfilm film: --dt '%s' has no effect with %s cavitation: it is the "
+                "time step of the mass-conserving film (--model fvm --cavitation jfo)\n",
+                own[OPT_DT]->value, cf_cavitation_name(r.options.cavitation));
+        goto done;
+    }
     if (own[OPT_DT]) {
         if (parse_value(units, own[OPT_DT], own[OPT_DT]->value, NULL, "s", &in.dt) != 0)
             goto done;

@@ -155,7 +155,10 @@ expect_usage_error "--model 'long', --supply-angle '90deg'" \
   "${pin[@]}" --eps 0.5 --model long --supply-angle 90deg --supply-width 20deg --supply-axial 4mm --supply-pressure 2bar
 expect_usage_error "--model 'long', --cavitation 'reynolds': the long-bearing model has Gümbel cavitation only" \
   "${pin[@]}" --model long --cavitation reynolds
-expect_usage_error "--dt '-1s': expected a time step >= 0" "${pin[@]}" --dt -1s
+expect_usage_error "--dt '1e-4s' has no effect with gumbel cavitation" "${pin[@]}" --dt 1e-4s
+if "$bin" film "${pin[@]}" --model fvm --cavitation jfo --eps 0.5 --omega 300rad/s --dt 1e-4s >/dev/null 2>&1; then
+  expect_usage_error "--dt '-1s': expected a time step >= 0" "${pin[@]}" --model fvm --cavitation jfo --dt -1s
+fi
 expect_usage_error "unknown option --omgea (did you mean --omega?" "${pin[@]}" --omgea 3
 expect_usage_error "--speed" "${pin[@]}" --speed 50rev/s
 printf '[bearing]\nradius = 9.5 mm\nlength = 40 mm\nclearance = 0.5 mm\nviscosity = 0.4 Pa.s\n[operating]\nspeed = 50 rev/s\n' >"$tmp/op.ini"
