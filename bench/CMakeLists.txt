@@ -19,3 +19,12 @@ if(BUILD_TESTING)
   add_test(NAME bench_film_smoke COMMAND bench_film --solves 3 --repeats 1)
   set_tests_properties(bench_film_smoke PROPERTIES TIMEOUT 120)
 endif()
+
+# Reference case A per simulated revolution with each film model (issue 4).
+add_executable(bench_joint bench_joint.c)
+target_compile_options(bench_joint PRIVATE ${CRANKFILM_WARNINGS})
+target_link_libraries(bench_joint PRIVATE crankfilm)
+if(BUILD_TESTING)
+  add_test(NAME bench_joint_smoke COMMAND bench_joint --revolutions 0.2 --repeats 1 --grid 36x12)
+  set_tests_properties(bench_joint_smoke PROPERTIES TIMEOUT 300)
+endif()

@@ -259,6 +259,36 @@ cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
     return CF_OK;
 }
 
+cf_status cf_joint_eval_lubricated_cached(cf_joint *j, double t, const double *y,
+                                          cf_joint_sample *s, double *e_ddot, cf_error *err)
+{
+    if (j->cache.valid && j->cache.t == t &&
+        memcmp(j->cache.y, y, sizeof j->cache.y) == 0) {
+        *s = j->cache.sample;
+        if (e_ddot)
+            memcpy(e_ddot, j->cache.e_ddot, sizeof j->cache.e_ddot);
+        return CF_OK;
+    }
+    double acc[2];
+    cf_status status = cf_joint_eval_lubricated(j, t, y, s, acc, err);
+    if (status != CF_OK) {
+        j->cache.valid = 0;
+        return status;
+    }
+    s->pressure = s->fraction = NULL;   /* the film's buffer moves on */
+    s->n_alpha = s->n_z = 0;
+    j->cache.valid = 1;
+    j->cache.t = t;
+    memcpy(j->cache.y, y, sizeof j->cache.y);
+    j->cache.sample = *s;
+    memcpy(j->cache.e_ddot, acc, sizeof acc);
+    if (e_ddot)
+        memcpy(e_ddot, acc, sizeof acc);
+    return CF_OK;
+}
+
+void cf_joint_forget(cf_joint *j) { j->cache.valid = 0; }
+
 cf_status cf_joint_eval_contact(cf_joint *j, double t, const double *y, cf_joint_sample *s,
                                 cf_error *err)
 {

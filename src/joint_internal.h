@@ -30,7 +30,24 @@ struct cf_joint {
     double contact_e[2];        /* e* of the current contact */
     double film_accepted_t;     /* time of the film's accepted state */
     cf_film_result film_result; /* of the last solve */
+    /* The last lubricated evaluation: CVODES asks for the right-hand side,
+     * the quadratures and the roots at the same (t, y), and each would
+     * otherwise solve the film again. */
+    struct {
+        int valid;
+        double t, y[LUB_STATES];
+        cf_joint_sample sample;
+        double e_ddot[2];
+    } cache;
 };
+
+/* As cf_joint_eval_lubricated, but reusing the last evaluation at the same
+ * (t, y).  The sample it returns carries no fields.  The cache is dropped
+ * by cf_joint_forget (after the film's accepted state changes). */
+cf_status cf_joint_eval_lubricated_cached(cf_joint *j, double t, const double *y,
+                                          cf_joint_sample *s, double *e_ddot,
+                                          cf_error *err);
+void cf_joint_forget(cf_joint *j);
 
 /* Everything at a lubricated state; solves the film (dt from the accepted
  * state).  Fields are attached to the sample when the film keeps them.

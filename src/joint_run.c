@@ -72,7 +72,7 @@ static int lub_rhs(double t, N_Vector yv, N_Vector ydotv, void *user)
     cf_joint_sample s;
     cf_error err;
     double e_ddot[2];
-    if (cf_joint_eval_lubricated(d->j, t, y, &s, e_ddot, &err) != CF_OK)
+    if (cf_joint_eval_lubricated_cached(d->j, t, y, &s, e_ddot, &err) != CF_OK)
         return note_failure(d, &err);
     const double v[LUB_STATES] = {s.omega, s.alpha, y[4], y[5], e_ddot[0], e_ddot[1]};
     for (int i = 0; i < LUB_STATES; ++i) {
@@ -89,7 +89,7 @@ static int lub_quad(double t, N_Vector yv, N_Vector qv, void *user)
     double *y = N_VGetArrayPointer(yv), *q = N_VGetArrayPointer(qv);
     cf_joint_sample s;
     cf_error err;
-    if (cf_joint_eval_lubricated(d->j, t, y, &s, NULL, &err) != CF_OK)
+    if (cf_joint_eval_lubricated_cached(d->j, t, y, &s, NULL, &err) != CF_OK)
         return note_failure(d, &err);
     q[QUAD_DRIVE] = s.drive_torque * s.omega;
     q[QUAD_DAMPING] = d->j->mechanism.crank_damping * s.omega * s.omega;
@@ -104,7 +104,7 @@ static int lub_roots(double t, N_Vector yv, double *g, void *user)
     double *y = N_VGetArrayPointer(yv);
     cf_joint_sample s;
     cf_error err;
-    if (cf_joint_eval_lubricated(d->j, t, y, &s, NULL, &err) != CF_OK)
+    if (cf_joint_eval_lubricated_cached(d->j, t, y, &s, NULL, &err) != CF_OK)
         return note_failure(d, &err);
     g[ROOT_MODE] = s.eccentricity_ratio - d->eps_threshold;
     g[ROOT_END] = d->ends_by_angle ? s.theta - d->theta_end : -1.0;
@@ -461,6 +461,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     contact_setup.roots = contact_roots;
 
     j->film_accepted_t = 0.0;
+    cf_joint_forget(j);
     if (status == CF_OK)
         status = cf_integrator_init(&lub, &lub_setup, 0.0, y, q, err);
     if (status == CF_OK && isfinite(stop))
@@ -470,6 +471,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         status = cf_joint_eval_lubricated(j, 0.0, y, &s, NULL, err);
         if (status == CF_OK)
             status = cf_film_accept(j->film);
+        cf_joint_forget(j);
     }
     e.in = &lub;
     if (status == CF_OK)
@@ -664,9 +666,15 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
             cf_joint_sample s;
             double push, load, separation;
             const double *yy = N_VGetArrayPointer(in->y);
-            status = mode == CF_MODE_LUBRICATED
-                         ? cf_joint_eval_lubricated(j, t, yy, &s, NULL, err)
-                         : cf_joint_eval_contact(j, t, yy, &s, err);
+            /* Accepting commits the film's last solve, so a film with memory
+             * must solve this very state; others may reuse the root
+             * function's evaluation. */
+            int memory = cf_film_has_memory(j->film);
+            if (mode == CF_MODE_LUBRICATED)
+                status = memory ? cf_joint_eval_lubricated(j, t, yy, &s, NULL, err)
+                                : cf_joint_eval_lubricated_cached(j, t, yy, &s, NULL, err);
+            else
+                status = cf_joint_eval_contact(j, t, yy, &s, err);
             if (status == CF_OK && mode == CF_MODE_CONTACT)
                 status = cf_joint_contact_balance(j, t, &s, &push, &load, &separation, err);
             if (status == CF_OK)
@@ -674,6 +682,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
             if (status == CF_OK && cf_film_has_memory(j->film)) {
                 status = cf_film_accept(j->film);
                 j->film_accepted_t = t;
+                cf_joint_forget(j);
             }
             if (status != CF_OK)
                 break;
