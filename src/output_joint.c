@@ -271,6 +271,17 @@ static void difference_reset(cf_difference *d)
     d->value = d->theta_deg = d->t = d->joint = d->ideal = NAN;
 }
 
+static void comparison_reset(cf_comparison *c)
+{
+    c->samples = 0;
+    difference_reset(&c->x);
+    difference_reset(&c->x_dot);
+    difference_reset(&c->x_ddot);
+    difference_reset(&c->drive_torque);
+    difference_reset(&c->reaction_b);
+    c->ideal_x_ddot_peak = NAN;
+}
+
 static void extreme_reset(cf_film_extreme *e)
 {
     e->value = e->theta_deg = e->t = e->alpha_deg = NAN;
@@ -288,12 +299,9 @@ void cf_joint_summary_init(cf_joint_summary *s)
     s->last_revolution_t_start = s->last_revolution_t_end = NAN;
     s->friction_last_revolution = s->friction_power_last_revolution = NAN;
     s->drive_work = NAN;
-    difference_reset(&s->x);
-    difference_reset(&s->x_dot);
-    difference_reset(&s->x_ddot);
-    difference_reset(&s->drive_torque);
-    difference_reset(&s->reaction_b);
-    s->ideal_x_ddot_peak = NAN;
+    comparison_reset(&s->compare_run);
+    comparison_reset(&s->compare_last_revolution);
+    comparison_reset(&s->acc.compare_revolution);
 }
 
 /* The revolution a crank angle is in, counted from theta0, as output.c
@@ -317,6 +325,22 @@ static void difference_update(cf_difference *d, double diff, double joint, doubl
         d->joint = joint;
         d->ideal = ideal;
     }
+}
+
+static void compare(cf_comparison *c, const cf_ideal_point *p, const cf_joint_sample *s)
+{
+    ++c->samples;
+    difference_update(&c->x, fabs(s->x - p->x), s->x, p->x, s);
+    difference_update(&c->x_dot, fabs(s->x_dot - p->x_dot), s->x_dot, p->x_dot, s);
+    difference_update(&c->x_ddot, fabs(s->x_ddot - p->x_ddot), s->x_ddot, p->x_ddot, s);
+    difference_update(&c->drive_torque, fabs(s->drive_torque - p->drive_torque), s->drive_torque,
+                      p->drive_torque, s);
+    /* The pin force: the length of the vector difference. */
+    difference_update(&c->reaction_b,
+                      hypot(s->reaction_b[0] - p->reaction_b[0], s->reaction_b[1] - p->reaction_b[1]),
+                      hypot(s->reaction_b[0], s->reaction_b[1]), hypot(p->reaction_b[0], p->reaction_b[1]), s);
+    if (isnan(c->ideal_x_ddot_peak) || fabs(p->x_ddot) > c->ideal_x_ddot_peak)
+        c->ideal_x_ddot_peak = fabs(p->x_ddot);
 }
 
 /* Sample k of both runs is the same point of the shared output grid; the
@@ -367,7 +391,21 @@ void cf_joint_summary_add(cf_joint_summary *m, const cf_joint_sample *s, const c
         m->acc.revolution = 0;
         m->acc.rev_t_start = s->t;
         m->acc.rev_work_film_start = s->work_film;
-    } else {
+    }
+    /* The comparison with the ideal run; a sample that closes a revolution
+     * belongs to it and to the next. */
+    const cf_ideal_point *p = cf_ideal_trace_at(trace, (size_t)index);
+    int compared = 0;
+    if (p) {
+        if (same_grid_point(p, s)) {
+            compare(&m->compare_run, p, s);
+            compare(&m->acc.compare_revolution, p, s);
+            compared = 1;
+        } else {
+            ++m->grid_mismatches;
+        }
+    }
+    if (index > 0) {
         long k = revolution_of(s->theta, m->acc.theta0);
         if (k > m->acc.revolution) {
             double duration = s->t - m->acc.rev_t_start;
@@ -379,6 +417,10 @@ void cf_joint_summary_add(cf_joint_summary *m, const cf_joint_sample *s, const c
             m->acc.revolution = k;
             m->acc.rev_t_start = s->t;
             m->acc.rev_work_film_start = s->work_film;
+            m->compare_last_revolution = m->acc.compare_revolution;
+            comparison_reset(&m->acc.compare_revolution);
+            if (compared)
+                compare(&m->acc.compare_revolution, p, s);
         }
     }
     m->acc.last_theta = s->theta;
@@ -408,26 +450,6 @@ void cf_joint_summary_add(cf_joint_summary *m, const cf_joint_sample *s, const c
     if (s->mode == CF_MODE_CONTACT)
         ++m->contact_samples;
 
-    /* The comparison with the ideal run. */
-    const cf_ideal_point *p = cf_ideal_trace_at(trace, (size_t)index);
-    if (p) {
-        if (!same_grid_point(p, s)) {
-            ++m->grid_mismatches;
-            return;
-        }
-        ++m->compared;
-        difference_update(&m->x, fabs(s->x - p->x), s->x, p->x, s);
-        difference_update(&m->x_dot, fabs(s->x_dot - p->x_dot), s->x_dot, p->x_dot, s);
-        difference_update(&m->x_ddot, fabs(s->x_ddot - p->x_ddot), s->x_ddot, p->x_ddot, s);
-        difference_update(&m->drive_torque, fabs(s->drive_torque - p->drive_torque), s->drive_torque,
-                          p->drive_torque, s);
-        difference_update(&m->reaction_b,
-                          hypot(s->reaction_b[0] - p->reaction_b[0], s->reaction_b[1] - p->reaction_b[1]),
-                          hypot(s->reaction_b[0], s->reaction_b[1]), hypot(p->reaction_b[0], p->reaction_b[1]),
-                          s);
-        if (isnan(m->ideal_x_ddot_peak) || fabs(p->x_ddot) > m->ideal_x_ddot_peak)
-            m->ideal_x_ddot_peak = fabs(p->x_ddot);
-    }
 }
 
 void cf_joint_summary_add_switch(cf_joint_summary *m, const cf_switch_event *ev)
@@ -529,21 +551,30 @@ static int build_joint_results(cJSON *r, const cf_joint_summary *m, const cf_joi
     return ok;
 }
 
+static int add_comparison(cJSON *c, const cf_comparison *m)
+{
+    int ok = c && cf_json_long(c, "samples", m->samples) &&
+             add_difference(c, "slider_acceleration", "m_s2", &m->x_ddot);
+    cJSON *a = c ? cJSON_GetObjectItemCaseSensitive(c, "slider_acceleration") : NULL;
+    ok = ok && a && cf_json_number(a, "ideal_peak_abs_m_s2", m->ideal_x_ddot_peak) &&
+         cf_json_number(a, "relative", m->ideal_x_ddot_peak > 0 ? m->x_ddot.value / m->ideal_x_ddot_peak : NAN);
+    return ok && add_difference(c, "slider_position", "m", &m->x) &&
+           add_difference(c, "slider_velocity", "m_s", &m->x_dot) &&
+           add_difference(c, "drive_torque", "Nm", &m->drive_torque) &&
+           add_difference(c, "reaction_b", "N", &m->reaction_b);
+}
+
 static int build_comparison(cJSON *c, const cf_joint_summary *m)
 {
     int ok = c &&
              cf_json_string(c, "grid", "sample k of the joint run against sample k of the ideal run: both "
                                        "sample on the same output grid") &&
-             cf_json_long(c, "samples", m->compared) && cf_json_long(c, "grid_mismatches", m->grid_mismatches);
-    ok = ok && add_difference(c, "slider_acceleration", "m_s2", &m->x_ddot) &&
-         cf_json_number(cJSON_GetObjectItemCaseSensitive(c, "slider_acceleration"), "ideal_peak_abs_m_s2",
-                        m->ideal_x_ddot_peak) &&
-         cf_json_number(cJSON_GetObjectItemCaseSensitive(c, "slider_acceleration"), "relative",
-                        m->ideal_x_ddot_peak > 0 ? m->x_ddot.value / m->ideal_x_ddot_peak : NAN);
-    ok = ok && add_difference(c, "slider_position", "m", &m->x) &&
-         add_difference(c, "slider_velocity", "m_s", &m->x_dot) &&
-         add_difference(c, "drive_torque", "Nm", &m->drive_torque) &&
-         add_difference(c, "reaction_b", "N", &m->reaction_b);
+             cf_json_long(c, "grid_mismatches", m->grid_mismatches) &&
+             add_comparison(cf_json_object(c, "whole_run"), &m->compare_run);
+    if (m->has_last_revolution)
+        ok = ok && add_comparison(cf_json_object(c, "last_revolution"), &m->compare_last_revolution);
+    else
+        ok = ok && cJSON_AddNullToObject(c, "last_revolution");
     return ok;
 }
 

@@ -221,13 +221,20 @@ static void test_summary(const char *tmp)
     CHECK_NEAR(m.friction_power_last_revolution, 2.0, 1e-12);
     CHECK_NEAR(m.drive_work, 360.0, 1e-12);
     /* Comparison: 72 pairs; |dx_ddot| = 0.01 k largest at k = 71. */
-    CHECK(m.compared == n - 1 && m.grid_mismatches == 0);
-    CHECK_NEAR(m.x_ddot.value, 0.71, 1e-12);
-    CHECK_NEAR(m.x_ddot.theta_deg, 350.0, 1e-9);
-    CHECK_NEAR(m.x.value, 0.0, 0);
-    CHECK_NEAR(m.drive_torque.value, 0.1 * 71, 1e-12);
-    CHECK_NEAR(m.reaction_b.value, 5.0, 1e-12);   /* (10, -4) - (7, 0) */
-    CHECK_NEAR(m.reaction_b.ideal, 7.0, 1e-12);
+    const cf_comparison *cr = &m.compare_run, *cl = &m.compare_last_revolution;
+    CHECK(cr->samples == n - 1 && m.grid_mismatches == 0);
+    CHECK_NEAR(cr->x_ddot.value, 0.71, 1e-12);
+    CHECK_NEAR(cr->x_ddot.theta_deg, 350.0, 1e-9);
+    CHECK_NEAR(cr->x.value, 0.0, 0);
+    CHECK_NEAR(cr->drive_torque.value, 0.1 * 71, 1e-12);
+    CHECK_NEAR(cr->reaction_b.value, 5.0, 1e-12);   /* (10, -4) - (7, 0) */
+    CHECK_NEAR(cr->reaction_b.ideal, 7.0, 1e-12);
+    CHECK_NEAR(cr->reaction_b.joint, sqrt(116.0), 1e-12);
+    /* The last revolution, samples 36 .. 72, compared up to 71. */
+    CHECK(cl->samples == 36);
+    CHECK_NEAR(cl->x_ddot.value, 0.71, 1e-12);
+    CHECK_NEAR(cl->drive_torque.value, 0.1 * 71, 1e-12);
+    CHECK(cl->ideal_x_ddot_peak > 0);
     /* The balance: T constant, V 0, drive 5t - load 3t - film 2t = 0;
      * only the switch losses (0: not in the samples' energy_switches). */
     CHECK_NEAR(m.mechanism.energy_residual_max, 0.0, 1e-9);
@@ -240,7 +247,7 @@ static void test_summary(const char *tmp)
     s1.t += 0.01;
     cf_joint_summary_add(&m2, &s0, trace);
     cf_joint_summary_add(&m2, &s1, trace);
-    CHECK(m2.compared == 1 && m2.grid_mismatches == 1);
+    CHECK(m2.compare_run.samples == 1 && m2.grid_mismatches == 1);
 
     /* summary.json */
     cf_run_end end = {.t = 72.0, .theta = 4 * pi, .revolutions = 2.0};
@@ -285,8 +292,10 @@ static void test_summary(const char *tmp)
             CHECK(cJSON_GetObjectItem(r, "crank_speed") != NULL);
         }
         const cJSON *c = cJSON_GetObjectItem(root, "comparison");
-        CHECK_NEAR(cJSON_GetObjectItem(cJSON_GetObjectItem(c, "slider_acceleration"), "max_abs_m_s2")->valuedouble,
+        const cJSON *cw = cJSON_GetObjectItem(c, "whole_run");
+        CHECK_NEAR(cJSON_GetObjectItem(cJSON_GetObjectItem(cw, "slider_acceleration"), "max_abs_m_s2")->valuedouble,
                    0.71, 1e-12);
+        CHECK(cJSON_GetObjectItem(cJSON_GetObjectItem(c, "last_revolution"), "samples")->valuedouble == 36);
         CHECK_CONTAINS(cJSON_GetStringValue(cJSON_GetObjectItem(c, "grid")), "same output grid");
         const cJSON *id = cJSON_GetObjectItem(root, "ideal");
         CHECK(id && !strcmp(cJSON_GetStringValue(cJSON_GetObjectItem(id, "status")), "completed"));

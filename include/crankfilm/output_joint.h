@@ -81,6 +81,13 @@ typedef struct {
     double joint, ideal;
 } cf_difference;
 
+/* The comparison over a set of samples. */
+typedef struct {
+    long samples;                        /* pairs compared */
+    cf_difference x, x_dot, x_ddot, drive_torque, reaction_b;
+    double ideal_x_ddot_peak;            /* max |x_ddot| of the ideal samples compared */
+} cf_comparison;
+
 /* An extreme of a film quantity, where in the cycle and where round the
  * bearing (alpha_deg in [0, 360)). */
 typedef struct {
@@ -115,17 +122,18 @@ typedef struct {
     double friction_power_last_revolution;   /* that / its duration [W] */
     double drive_work;                   /* W_drive over the run [J] */
 
-    /* The comparison with the ideal run, sample k with sample k. */
-    long compared;                       /* samples compared */
+    /* The comparison with the ideal run, sample k with sample k: over the
+     * whole run (with the joint's start-up from a centred pin) and over
+     * the last complete revolution (has_last_revolution). */
     long grid_mismatches;                /* pairs not on the same grid point */
-    cf_difference x, x_dot, x_ddot, drive_torque, reaction_b;
-    double ideal_x_ddot_peak;            /* max |x_ddot| of the ideal samples compared */
+    cf_comparison compare_run, compare_last_revolution;
 
     /* Working state: read the fields above instead. */
     struct {
         double theta0, work_film0, work_drive0, t0;
         long revolution;
         double rev_t_start, rev_work_film_start;
+        cf_comparison compare_revolution;   /* the revolution under way */
         double last_theta, last_t, last_work_film, last_work_drive;
     } acc;
 } cf_joint_summary;
