@@ -9,6 +9,8 @@
 
 #include <stddef.h>
 
+#include "crankfilm/config.h"
+
 /* Exit codes (README.md, "Exit codes"). */
 enum {
     CLI_EXIT_OK = 0,
@@ -27,6 +29,7 @@ typedef struct {
     double start_wall;    /* monotonic clock at the start [s] */
     double last_wall;     /* when the bar was last drawn [s] */
     size_t width;         /* characters last drawn */
+    const char *label;    /* which run, before the bar ("ideal"); may be NULL */
 } cli_progress;
 
 double cli_wall_seconds(void);
@@ -36,6 +39,21 @@ void cli_progress_update(cli_progress *p, double fraction, double t,
                          double revolutions);
 /* Erases the bar so that the next message starts on a clean line. */
 void cli_progress_clear(cli_progress *p);
+
+/* ------------------------------------------------------------ stopping */
+
+/* Ctrl-C and SIGTERM set a flag (main.c, the program's one static) that
+ * the runs' monitor callbacks poll; a second signal kills the program. */
+void cli_install_stop_handlers(void);
+int cli_stop_requested(void);
+
+/* --------------------------------------------------------------- joint run */
+
+/* `crankfilm run` for a case with a clearance joint: the ideal model, then
+ * the joint model, on the same inputs; writes everything but resolved.ini
+ * (already written) into dir.  Returns an exit code. */
+int cli_run_joint(const char *case_path, const char *dir, const cf_case *c, int quiet,
+                  int verbose);
 
 /* ------------------------------------------------------------------ plot */
 

@@ -22,6 +22,7 @@
 #include "cli.h"
 #include "crankfilm/config.h"
 #include "crankfilm/ideal.h"
+#include "crankfilm/joint.h"
 #include "crankfilm/output.h"
 #include "crankfilm/units.h"
 #include "crankfilm/version.h"
@@ -29,17 +30,19 @@
 
 /* The one static of the program: a signal handler can do nothing else
  * safely than set a flag, and the monitor callback polls it. */
-static volatile sig_atomic_t cli_stop_requested = 0;
+static volatile sig_atomic_t cli_stop_requested_flag = 0;
 
 static void on_stop_signal(int signum)
 {
     (void)signum;
-    cli_stop_requested = 1;
+    cli_stop_requested_flag = 1;
 }
+
+int cli_stop_requested(void) { return cli_stop_requested_flag != 0; }
 
 /* SA_RESETHAND: a second Ctrl-C, if the run does not stop soon enough,
  * kills the program the usual way. */
-static void install_stop_handlers(void)
+void cli_install_stop_handlers(void)
 {
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
@@ -56,7 +59,8 @@ static void install_stop_handlers(void)
 static const char usage_main[] =
     "usage: crankfilm [--quiet] [--verbose] COMMAND [ARGS]\n"
     "\n"
-    "Slider-crank dynamics (ideal joints now; a lubricated rod-slider pin to come).\n"
+    "Slider-crank dynamics with ideal joints, or with a lubricated rod-slider pin\n"
+    "(the 3-DOF clearance model and the hybrid film/contact model) beside them.\n"
     "\n"
     "commands:\n"
     "  run CASE.ini [-o DIR]   simulate a case; results in DIR (default out/CASE)\n"
@@ -83,11 +87,21 @@ static const char usage_run[] =
     "  resolved.ini     every parameter in SI, defaults filled in (runnable)\n"
     "  timeseries.csv   one row per output sample\n"
     "  summary.json     peaks, means, speed fluctuation, how the run ended\n"
+    "With a clearance joint ([joint] model = lubricated or hybrid) the ideal\n"
+    "model runs first on the same inputs, then the joint model, and DIR gets:\n"
+    "  timeseries-ideal.csv  the ideal model, one row per output sample\n"
+    "  timeseries.csv   the joint model: eccentricity, film, mode, energies\n"
+    "  switches.csv     every switch between film and contact\n"
+    "  summary.json     film thickness, pressure, contact, friction, the\n"
+    "                   comparison with the ideal model, both runs' endings\n"
+    "  fields.h5        pressure fields of the last revolution (HDF5), with\n"
+    "                   midplane.csv and snapshot-K.csv for the plots\n"
     "Ctrl-C stops the run; what was computed so far is kept (exit code 1).\n"
     "\n"
     "  -o, --output DIR   where to write the results\n"
     "  -q, --quiet        no progress bar, no summary\n"
-    "  -v, --verbose      print the integrator's statistics after the run\n";
+    "  -v, --verbose      print the integrator's statistics (and the film\n"
+    "                     solves) after the run\n";
 
 static const char usage_check[] =
     "usage: crankfilm check CASE.ini\n"
@@ -104,6 +118,10 @@ static const char usage_plot[] =
     "in DIR/plots) and runs gnuplot to make the PNGs: slider position,\n"
     "velocity and acceleration and drive torque against crank angle over the\n"
     "last revolution, joint reactions and guide normal force, crank speed.\n"
+    "For a clearance-joint run also: slider acceleration and drive torque,\n"
+    "joint against ideal; the journal-centre orbit in the clearance circle;\n"
+    "eccentricity and film thickness; the mid-plane pressure map; pressure\n"
+    "field snapshots.\n"
     "Exit code 1 if gnuplot is missing or fails (the scripts are kept).\n";
 
 /* ------------------------------------------------------------ arguments */
@@ -226,6 +244,20 @@ static void describe_case(FILE *out, const cf_case *c)
     else
         fprintf(out, ", output every %s s", cli_num(b4, sizeof b4, r->grid_step, 6));
     fprintf(out, "\n");
+    if (c->has_joint) {
+        const cf_bearing *b = &c->bearing;
+        fprintf(out, "  joint %s", c->joint.model == CF_JOINT_HYBRID ? "hybrid" : "lubricated");
+        if (c->joint.model == CF_JOINT_HYBRID)
+            fprintf(out, " (eps_c %s)", cli_num(b1, sizeof b1, c->joint.critical_eccentricity, 6));
+        fprintf(out, ": pin R %s mm, L %s mm, c %s um, mu %s Pa.s; film %s, %s",
+                cli_num(b1, sizeof b1, b->radius * 1e3, 6), cli_num(b2, sizeof b2, b->length * 1e3, 6),
+                cli_num(b3, sizeof b3, b->clearance * 1e6, 6), cli_num(b4, sizeof b4, b->viscosity, 6),
+                c->film_type->name, cf_cavitation_name(c->film.cavitation));
+        if (c->fields.enabled)
+            fprintf(out, "; fields %zux%zu, %zu snapshots", c->film.n_alpha, c->film.n_z,
+                    c->fields.n_snapshots);
+        fprintf(out, "\n");
+    }
 }
 
 /* Loads a case; on failure prints the message (which names the file). */
@@ -267,9 +299,13 @@ static int command_check(const cli_args *a)
     cf_error err;
     cf_error_clear(&err);
     cf_ideal *model = NULL;
+    cf_joint *joint = NULL;
     cf_status st = cf_run_options_check(&c->run, &err);
     if (st == CF_OK)
         st = cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err);
+    if (st == CF_OK && c->has_joint)
+        st = cf_joint_create(&c->mechanism, &c->drive, &c->load, &c->bearing, c->film_type, &c->film,
+                             &c->joint, &joint, &err);
     int code = CLI_EXIT_OK;
     if (st != CF_OK) {
         fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
@@ -278,6 +314,7 @@ static int command_check(const cli_args *a)
         printf("%s: ok\n", path);
         describe_case(stdout, c);
     }
+    cf_joint_free(joint);
     cf_ideal_free(model);
     cf_case_free(c);
     cf_units_free(units);
@@ -314,7 +351,7 @@ static int on_sample(const cf_ideal_sample *s, void *user)
 static int on_step(double fraction, double t, double theta, void *user)
 {
     run_context *ctx = user;
-    if (cli_stop_requested)
+    if (cli_stop_requested())
         return 1;
     if (ctx->summary.samples > 0)
         ctx->revolutions = (theta - ctx->theta0) / (2 * CF_PI);
@@ -396,8 +433,15 @@ static int command_run(const cli_args *a)
     if (load_case(path, &units, &c) != 0)
         goto done;
     if (cf_output_make_directory(dir, &err) != CF_OK ||
-        cf_case_write_resolved(c, dir, "resolved.ini", &err) != CF_OK ||
-        cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err) != CF_OK) {
+        cf_case_write_resolved(c, dir, "resolved.ini", &err) != CF_OK) {
+        fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
+        goto done;
+    }
+    if (c->has_joint) {
+        code = cli_run_joint(path, dir, c, a->quiet, a->verbose);
+        goto done;
+    }
+    if (cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err) != CF_OK) {
         fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
         goto done;
     }
@@ -410,7 +454,7 @@ static int command_run(const cli_args *a)
     cf_ideal_summary_init(&ctx.summary);
     cf_error_clear(&ctx.write_err);
     cli_progress_init(&ctx.progress, !a->quiet && isatty(STDERR_FILENO));
-    install_stop_handlers();
+    cli_install_stop_handlers();
 
     cf_run_stats stats;
     cf_run_end end;

@@ -59,7 +59,8 @@ void cli_progress_update(cli_progress *p, double fraction, double t,
 
     char tb[32], rb[32], eb[32];
     char line[160];
-    int n = snprintf(line, sizeof line, "[%s] %5.1f%%  t = %s s  rev %s  %s s", bar,
+    int n = snprintf(line, sizeof line, "%s%s[%s] %5.1f%%  t = %s s  rev %s  %s s",
+                     p->label ? p->label : "", p->label ? " " : "", bar,
                      100.0 * fraction, cli_num(tb, sizeof tb, t, 6),
                      cli_num(rb, sizeof rb, revolutions, 4),
                      cli_num(eb, sizeof eb, now - p->start_wall, 3));
