@@ -5,10 +5,18 @@
  * ../timeseries.csv by column name (gnuplot's column("x [m]")), so they keep
  * working if columns are added, and the settings they share (terminal,
  * the last revolution) sit in one file, common.gp, that each one loads.
+ *
+ * A clearance-joint run (timeseries.csv has the joint's columns and
+ * timeseries-ideal.csv is beside it) gets more: joint against ideal, the
+ * journal-centre orbit, the film, and from midplane.csv and snapshot-K.csv
+ * (written with fields.h5, whose HDF5 gnuplot reads poorly) the pressure
+ * map and field snapshots.  joint.gp holds what those need from
+ * summary.json (the clearance, eps_c, the model's name).
  */
 #define _POSIX_C_SOURCE 200809L   /* fork, execvp, waitpid, chdir */
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +24,8 @@
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cjson/cJSON.h>
 
 #include "cli.h"
 #include "crankfilm/output.h"
@@ -122,6 +132,113 @@ static const char crank_speed_gp[] =
     "}\n"
     "plot data using (column('t [s]')):(column('omega [rad/s]') * 30 / pi) with lines lw 2 title 'omega'\n";
 
+/* ------------------------------------------------------- joint run plots */
+
+static const char slider_acceleration_compare_gp[] =
+    "load 'common.gp'\n"
+    "load 'joint.gp'\n"
+    "set output 'slider_acceleration_compare.png'\n"
+    "set title sprintf('Slider acceleration: %s joint and ideal mechanism', joint_model)\n"
+    "set xlabel rev_label\n"
+    "set ylabel 'slider acceleration [m/s^2]'\n"
+    "plot ideal using (@angle):(column('x_ddot [m/s^2]')) with lines lw 2 dt 2 lc rgb 'black' title 'ideal', \\\n"
+    "     data using (@angle):(column('x_ddot [m/s^2]')) with lines lw 2 lc rgb '#d62728' title joint_model\n";
+
+static const char drive_torque_compare_gp[] =
+    "load 'common.gp'\n"
+    "load 'joint.gp'\n"
+    "set output 'drive_torque_compare.png'\n"
+    "set title sprintf('Drive torque: %s joint and ideal mechanism', joint_model)\n"
+    "set xlabel rev_label\n"
+    "set ylabel 'drive torque [N.m]'\n"
+    "plot ideal using (@angle):(column('drive_torque [N.m]')) with lines lw 2 dt 2 lc rgb 'black' title 'ideal', \\\n"
+    "     data using (@angle):(column('drive_torque [N.m]')) with lines lw 2 lc rgb '#d62728' title joint_model\n";
+
+static const char orbit_gp[] =
+    "load 'common.gp'\n"
+    "load 'joint.gp'\n"
+    "set output 'orbit.png'\n"
+    "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+    "    set terminal pngcairo size 800,800\n"
+    "} else {\n"
+    "    set terminal png size 800,800\n"
+    "}\n"
+    "set title sprintf('Journal-centre orbit in the clearance circle (c = %g um)', clearance * 1e6)\n"
+    "set size ratio -1\n"
+    "set autoscale x\n"
+    "set xtics autofreq\n"
+    "set xrange [-1.15:1.15]\n"
+    "set yrange [-1.15:1.15]\n"
+    "set xlabel 'e_x / c  (along the guide)'\n"
+    "set ylabel 'e_y / c'\n"
+    "set key bottom right\n"
+    "set object 1 circle at 0,0 size 1 front fs empty border lc rgb 'black' lw 2\n"
+    "if (eps_c > 0) {\n"
+    "    set object 2 circle at 0,0 size eps_c front fs empty border lc rgb '#d62728' dt 2 lw 2\n"
+    "    set label 1 sprintf('eps_c = %g', eps_c) at 0, -eps_c offset 0,1 center front tc rgb '#d62728'\n"
+    "}\n"
+    "set label 2 'bore (eps = 1)' at 0, 1 offset 0,-1 center front\n"
+    "ex(c) = column('e_x [m]') / clearance\n"
+    "ey(c) = column('e_y [m]') / clearance\n"
+    "last(deg) = deg >= rev_start - 1e-6\n"
+    "plot data using (ex(0)):(ey(0)) with lines lw 1 lc rgb '#bbbbbb' title 'whole run', \\\n"
+    "     data using (last(column('theta_deg [deg]')) ? ex(0) : NaN):(ey(0)) with lines lw 2 lc rgb '#1f77b4' title 'last revolution', \\\n"
+    "     data using (column('mode [1]') > 0.5 ? ex(0) : NaN):(ey(0)) with points pt 7 ps 0.6 lc rgb '#d62728' title 'contact'\n";
+
+static const char film_gp[] =
+    "load 'common.gp'\n"
+    "load 'joint.gp'\n"
+    "set output 'film.png'\n"
+    "set multiplot layout 2,1 title sprintf('Film, %s joint', joint_model)\n"
+    "set xlabel rev_label\n"
+    "set ylabel 'eccentricity ratio eps'\n"
+    "set yrange [0:1.05]\n"
+    "set key bottom right\n"
+    "if (eps_c > 0) {\n"
+    "    plot data using (@angle):(column('eps [1]')) with lines lw 2 title 'eps', \\\n"
+    "         eps_c with lines dt 2 lc rgb '#d62728' title 'eps_c', \\\n"
+    "         data using (@angle):(column('mode [1]') > 0.5 ? column('eps [1]') : NaN) with points pt 7 ps 0.5 lc rgb '#d62728' title 'contact'\n"
+    "} else {\n"
+    "    plot data using (@angle):(column('eps [1]')) with lines lw 2 title 'eps'\n"
+    "}\n"
+    "set autoscale y\n"
+    "set ylabel 'minimum film thickness h_{min} [um]'\n"
+    "set yrange [0:*]\n"
+    "plot data using (@angle):(1e6 * column('h_min [m]')) with lines lw 2 lc rgb '#2ca02c' title 'h_{min}', \\\n"
+    "     1e6 * clearance * (1 - eps_c) with lines dt 2 lc rgb '#d62728' title (eps_c > 0 ? 'c (1 - eps_c)' : '')\n"
+    "unset multiplot\n";
+
+static const char pressure_map_gp[] =
+    "load 'common.gp'\n"
+    "load 'joint.gp'\n"
+    "set output 'pressure_map.png'\n"
+    "set title sprintf('Mid-plane film pressure, last revolution (%s film)', film_model)\n"
+    "set view map\n"
+    "set pm3d map corners2color c1\n"
+    "set palette defined (0 'white', 1 '#fde725', 2 '#35b779', 3 '#31688e', 4 '#440154')\n"
+    "set xlabel 'circumferential angle alpha [deg] (bearing frame, from +x)'\n"
+    "set ylabel rev_label\n"
+    "set cblabel 'p [MPa]'\n"
+    "set xrange [0:360]\n"
+    "set xtics 45\n"
+    "set yrange [rev_start - rev_offset : rev_start - rev_offset + 360]\n"
+    "set ytics 45\n"
+    "set cbrange [0:*]\n"
+    "splot '../midplane.csv' using (column('alpha_deg [deg]')):(column('theta_deg [deg]') - rev_offset):(1e-6 * column('p [Pa]')) with pm3d notitle\n";
+
+static const struct {
+    const char *script;
+    const char *text;
+    const char *png;        /* NULL: loaded by the others, not run */
+} joint_scripts[] = {
+    {"slider_acceleration_compare.gp", slider_acceleration_compare_gp, "slider_acceleration_compare.png"},
+    {"drive_torque_compare.gp", drive_torque_compare_gp, "drive_torque_compare.png"},
+    {"orbit.gp", orbit_gp, "orbit.png"},
+    {"film.gp", film_gp, "film.png"},
+    {"pressure_map.gp", pressure_map_gp, "pressure_map.png"},
+};
+#define NJOINT_SCRIPTS (sizeof joint_scripts / sizeof joint_scripts[0])
+
 static const struct {
     const char *script;
     const char *text;
@@ -224,6 +341,212 @@ static int run_gnuplot(const char *folder, const char *script)
     return -1;
 }
 
+/* Writes plots/NAME atomically; 0 on success, else reports and -1. */
+static int write_script(const char *plots, const char *name, const char *text)
+{
+    cf_error err;
+    cf_atomic_file *f;
+    cf_error_clear(&err);
+    if (cf_atomic_open(plots, name, &f, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm: %s\n", err.message);
+        return -1;
+    }
+    if (fputs(text, cf_atomic_stream(f)) == EOF) {
+        fprintf(stderr, "crankfilm: writing %s failed: %s\n", cf_atomic_partial_path(f), strerror(errno));
+        cf_atomic_discard(f);
+        return -1;
+    }
+    if (cf_atomic_commit(f, &err) != CF_OK) {
+        fprintf(stderr, "crankfilm: %s\n", err.message);
+        return -1;
+    }
+    return 0;
+}
+
+static int file_exists(const char *directory, const char *name)
+{
+    char *path = path_join(directory, name);
+    struct stat st;
+    int yes = path && stat(path, &st) == 0 && S_ISREG(st.st_mode);
+    free(path);
+    return yes;
+}
+
+/* A joint run's folder: the joint's columns and the ideal run beside. */
+static int is_joint_run(const char *directory, const char *csv_path)
+{
+    FILE *f = fopen(csv_path, "r");
+    char line[8192];
+    int joint = 0;
+    if (!f)
+        return 0;
+    if (fgets(line, sizeof line, f))
+        joint = strstr(line, ",eps [1],") && strstr(line, ",mode [1],");
+    fclose(f);
+    return joint && file_exists(directory, "timeseries-ideal.csv");
+}
+
+/* gnuplot string literal: single quotes, a quote doubled. */
+static void gp_quoted(char *out, size_t size, const char *text)
+{
+    size_t n = 0;
+    if (size < 3)
+        return;
+    out[n++] = '\'';
+    for (; text && *text && n + 3 < size; ++text) {
+        if (*text == '\'')
+            out[n++] = '\'';
+        out[n++] = *text;
+    }
+    out[n++] = '\'';
+    out[n] = '\0';
+}
+
+/* joint.gp: what the joint plots need from summary.json. */
+static int write_joint_settings(const char *directory, const char *plots)
+{
+    char *path = path_join(directory, "summary.json");
+    FILE *f = path ? fopen(path, "r") : NULL;
+    char *text = NULL;
+    size_t size = 0;
+    if (f) {
+        text = malloc(1 << 20);
+        if (text)
+            size = fread(text, 1, (1 << 20) - 1, f);
+        fclose(f);
+    }
+    if (text)
+        text[size] = '\0';
+    cJSON *root = text ? cJSON_Parse(text) : NULL;
+    free(text);
+    const cJSON *joint = cJSON_GetObjectItemCaseSensitive(root, "joint");
+    const cJSON *bearing = cJSON_GetObjectItemCaseSensitive(joint, "bearing");
+    const cJSON *clearance = cJSON_GetObjectItemCaseSensitive(bearing, "clearance_m");
+    const cJSON *eps_c = cJSON_GetObjectItemCaseSensitive(joint, "critical_eccentricity");
+    const char *model = cJSON_GetStringValue(cJSON_GetObjectItemCaseSensitive(joint, "model"));
+    const char *film = cJSON_GetStringValue(
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(joint, "film"), "model"));
+    int ok = cJSON_IsNumber(clearance) && clearance->valuedouble > 0 && model && film;
+    if (!ok) {
+        fprintf(stderr, "crankfilm: %s: no joint.bearing.clearance_m, joint.model or joint.film.model (is this "
+                        "the summary of a clearance-joint run?)\n",
+                path ? path : "summary.json");
+        cJSON_Delete(root);
+        free(path);
+        return -1;
+    }
+    char settings[1024], qmodel[128], qfilm[128];
+    gp_quoted(qmodel, sizeof qmodel, model);
+    gp_quoted(qfilm, sizeof qfilm, film);
+    snprintf(settings, sizeof settings,
+             "# Settings of the clearance-joint plots, from ../summary.json.\n"
+             "ideal = '../timeseries-ideal.csv'\n"
+             "joint_model = %s\n"
+             "film_model = %s\n"
+             "clearance = %.17g   # radial clearance c [m]\n"
+             "eps_c = %.17g       # critical eccentricity (0: none, a lubricated-only joint)\n",
+             qmodel, qfilm, clearance->valuedouble, cJSON_IsNumber(eps_c) ? eps_c->valuedouble : 0.0);
+    cJSON_Delete(root);
+    free(path);
+    return write_script(plots, "joint.gp", settings);
+}
+
+/* snapshots.gp: one panel per snapshot-K.csv, titled by its comment line. */
+static int write_snapshots_script(const char *directory, const char *plots, int *count)
+{
+    char *text = NULL;
+    size_t size = 0, used = 0;
+    int n = 0;
+    while (n < 64) {
+        char name[64];
+        snprintf(name, sizeof name, "snapshot-%d.csv", n + 1);
+        if (!file_exists(directory, name))
+            break;
+        ++n;
+    }
+    *count = n;
+    if (n == 0)
+        return 0;
+    int cols = n <= 2 ? n : n <= 4 ? 2 : n <= 6 ? 3 : 4, rows = (n + cols - 1) / cols;
+    size = 4096 + (size_t)n * 1024;
+    text = malloc(size);
+    if (!text) {
+        fprintf(stderr, "crankfilm: out of memory\n");
+        return -1;
+    }
+    used += (size_t)snprintf(text + used, size - used,
+                             "load 'common.gp'\n"
+                             "load 'joint.gp'\n"
+                             "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+                             "    set terminal pngcairo size %d,%d\n"
+                             "} else {\n"
+                             "    set terminal png size %d,%d\n"
+                             "}\n"
+                             "set output 'snapshots.png'\n"
+                             "set view map\n"
+                             "set pm3d map corners2color c1\n"
+                             "set palette defined (0 'white', 1 '#fde725', 2 '#35b779', 3 '#31688e', 4 '#440154')\n"
+                             "set xrange [0:360]\n"
+                             "set xtics 90\n"
+                             "set autoscale y\n"
+                             "set xlabel 'alpha [deg]'\n"
+                             "set ylabel 'z [mm]'\n"
+                             "set cblabel 'p [MPa]'\n"
+                             "set multiplot layout %d,%d title sprintf('Film pressure fields, last revolution (%%s film)', film_model)\n",
+                             500 * cols, 420 * rows, 500 * cols, 420 * rows, rows, cols);
+    for (int k = 1; k <= n; ++k) {
+        char name[64], line[512] = "", title[256] = "", quoted[300];
+        snprintf(name, sizeof name, "snapshot-%d.csv", k);
+        char *path = path_join(directory, name);
+        FILE *f = path ? fopen(path, "r") : NULL;
+        if (f) {
+            if (!fgets(line, sizeof line, f))
+                line[0] = '\0';
+            fclose(f);
+        }
+        free(path);
+        /* "... sample at theta = X deg (Y deg in the revolution), t = ..., mode M" */
+        const char *at = strstr(line, "(");
+        const char *mode = strstr(line, "mode ");
+        double in_rev = at ? strtod(at + 1, NULL) : NAN;
+        snprintf(title, sizeof title, "crank angle %.4g deg%s", in_rev,
+                 mode && strstr(mode, "contact") ? " (contact: no film solved)" : "");
+        gp_quoted(quoted, sizeof quoted, title);
+        int contact = mode && strstr(mode, "contact");
+        used += (size_t)snprintf(text + used, size - used,
+                                 "set title %s\n"
+                                 "set cbrange [0:%s]   # a contact snapshot is 0 everywhere\n"
+                                 "splot '../%s' using (column('alpha_deg [deg]')):(1e3 * column('z [m]')):(1e-6 * "
+                                 "column('p [Pa]')) with pm3d notitle\n",
+                                 quoted, contact ? "1" : "*", name);
+    }
+    used += (size_t)snprintf(text + used, size - used, "unset multiplot\n");
+    int rc = used < size ? write_script(plots, "snapshots.gp", text) : -1;
+    free(text);
+    return rc;
+}
+
+/* Runs one script; returns 0, 1 (gnuplot failed) or 127 (no gnuplot). */
+static int plot_one(const char *plots, const char *script, const char *png, int quiet)
+{
+    int rc = run_gnuplot(plots, script);
+    if (rc == 127) {
+        fprintf(stderr,
+                "crankfilm: gnuplot not found; the scripts are in %s/ "
+                "(install gnuplot, e.g. with scripts/install-deps.sh, and run them there)\n",
+                plots);
+        return 127;
+    }
+    if (rc != 0) {
+        fprintf(stderr, "crankfilm: gnuplot failed on %s/%s%s\n", plots, script,
+                rc == 126 ? " (cannot enter the folder)" : "");
+        return 1;
+    }
+    if (!quiet)
+        printf("wrote %s/%s\n", plots, png);
+    return 0;
+}
+
 int cli_plot(const char *directory, int quiet)
 {
     int code = CLI_EXIT_USAGE;
@@ -243,44 +566,44 @@ int cli_plot(const char *directory, int quiet)
         goto done;
     }
     code = CLI_EXIT_RUN_FAILED;
-    for (size_t i = 0; i < NSCRIPTS; ++i) {
-        cf_atomic_file *f;
-        if (cf_atomic_open(plots, plot_scripts[i].script, &f, &err) != CF_OK) {
-            fprintf(stderr, "crankfilm: %s\n", err.message);
+    for (size_t i = 0; i < NSCRIPTS; ++i)
+        if (write_script(plots, plot_scripts[i].script, plot_scripts[i].text) != 0)
             goto done;
-        }
-        if (fputs(plot_scripts[i].text, cf_atomic_stream(f)) == EOF) {
-            fprintf(stderr, "crankfilm: writing %s failed: %s\n",
-                    cf_atomic_partial_path(f), strerror(errno));
-            cf_atomic_discard(f);
+    int joint = is_joint_run(directory, csv);
+    int has_midplane = joint && file_exists(directory, "midplane.csv");
+    int snapshots = 0;
+    if (joint) {
+        if (write_joint_settings(directory, plots) != 0)
             goto done;
+        for (size_t i = 0; i < NJOINT_SCRIPTS; ++i) {
+            if (!has_midplane && !strcmp(joint_scripts[i].script, "pressure_map.gp"))
+                continue;
+            if (write_script(plots, joint_scripts[i].script, joint_scripts[i].text) != 0)
+                goto done;
         }
-        if (cf_atomic_commit(f, &err) != CF_OK) {
-            fprintf(stderr, "crankfilm: %s\n", err.message);
+        if (write_snapshots_script(directory, plots, &snapshots) != 0)
             goto done;
-        }
     }
 
-    int failures = 0;
+    int failures = 0, rc;
     for (size_t i = 0; i < NSCRIPTS; ++i) {
         if (!plot_scripts[i].png)
             continue;
-        int rc = run_gnuplot(plots, plot_scripts[i].script);
-        if (rc == 127) {
-            fprintf(stderr,
-                    "crankfilm: gnuplot not found; the scripts are in %s/ "
-                    "(install gnuplot, e.g. with scripts/install-deps.sh, and run them there)\n",
-                    plots);
+        if ((rc = plot_one(plots, plot_scripts[i].script, plot_scripts[i].png, quiet)) == 127)
             goto done;
-        }
-        if (rc != 0) {
-            fprintf(stderr, "crankfilm: gnuplot failed on %s/%s%s\n", plots,
-                    plot_scripts[i].script, rc == 126 ? " (cannot enter the folder)" : "");
-            ++failures;
+        failures += rc;
+    }
+    for (size_t i = 0; joint && i < NJOINT_SCRIPTS; ++i) {
+        if (!has_midplane && !strcmp(joint_scripts[i].script, "pressure_map.gp"))
             continue;
-        }
-        if (!quiet)
-            printf("wrote %s/%s\n", plots, plot_scripts[i].png);
+        if ((rc = plot_one(plots, joint_scripts[i].script, joint_scripts[i].png, quiet)) == 127)
+            goto done;
+        failures += rc;
+    }
+    if (snapshots > 0) {
+        if ((rc = plot_one(plots, "snapshots.gp", "snapshots.png", quiet)) == 127)
+            goto done;
+        failures += rc;
     }
     code = failures ? CLI_EXIT_RUN_FAILED : CLI_EXIT_OK;
     if (fflush(stdout) != 0 && code == CLI_EXIT_OK)
