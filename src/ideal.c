@@ -309,6 +309,7 @@ void cf_run_options_default(cf_run_options *o)
         .end_type = CF_END_REVOLUTIONS, .end_time = 0.0, .revolutions = 1.0,
         .grid_type = CF_GRID_ANGLE, .grid_step = CF_PI / 180.0,
         .rtol = 1e-8, .atol = 1e-10, .max_step = 0.0, .max_steps = 10000000,
+        .steady_tolerance = 1e-4,
     };
 }
 
@@ -321,6 +322,17 @@ cf_status cf_run_options_check(const cf_run_options *o, cf_error *err)
         !(isfinite(o->revolutions) && o->revolutions > 0))
         return cf_error_set(err, CF_ERR_INVALID, "revolutions = %.17g: expected a "
                             "positive number of revolutions", o->revolutions);
+    if (o->end_type == CF_END_STEADY &&
+        !(isfinite(o->revolutions) && o->revolutions >= 2 &&
+          o->revolutions == floor(o->revolutions)))
+        return cf_error_set(err, CF_ERR_INVALID, "max_revolutions = %.17g: a steady-state "
+                            "run needs a whole number of at least 2 revolutions",
+                            o->revolutions);
+    if (o->end_type == CF_END_STEADY &&
+        !(isfinite(o->steady_tolerance) && o->steady_tolerance > 0 &&
+          o->steady_tolerance < 1))
+        return cf_error_set(err, CF_ERR_INVALID, "steady_tolerance = %.17g: expected "
+                            "0 < tolerance < 1", o->steady_tolerance);
     if (!(isfinite(o->grid_step) && o->grid_step > 0))
         return cf_error_set(err, CF_ERR_INVALID, "output step = %.17g: expected a "
                             "positive step", o->grid_step);

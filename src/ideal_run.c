@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "integrator.h"
+#include "steady.h"
 
 enum { QUAD_DRIVE, QUAD_DAMPING, QUAD_LOAD, QUAD_COUNT };
 
@@ -170,12 +171,18 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
     }
     const double theta0 = y0[0];
     theta_now = theta0;
-    run.theta_end = theta0 + options->revolutions * two_pi;
+    const int steady = options->end_type == CF_END_STEADY;
+    /* A steady-state run stops at revolution boundaries: the end root marks
+     * each one and moves on if the run goes on. */
+    run.theta_end = theta0 + (steady ? 1.0 : options->revolutions) * two_pi;
+    cf_steady_watch watch;
+    cf_steady_init(&watch, 1, options->steady_tolerance);
+    int converged = 0;
     cf_output_grid grid = {.type = options->grid_type, .step = options->grid_step,
                            .theta0 = theta0, .next = 1};
 
     /* An angle grid or an end after revolutions counts crank angle forward. */
-    int counts_angle = options->end_type == CF_END_REVOLUTIONS ||
+    int counts_angle = options->end_type != CF_END_TIME ||
                        options->grid_type == CF_GRID_ANGLE;
     if (status == CF_OK && counts_angle && !(omega0 > 0.0))
         status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
@@ -185,7 +192,7 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
                               "use duration and time_step otherwise", omega0);
     if (status == CF_OK) {
         int directions[2], n_roots = 0;
-        if (options->end_type == CF_END_REVOLUTIONS) {
+        if (options->end_type != CF_END_TIME) {
             run.root_of_end = n_roots;
             directions[n_roots++] = +1;
         }
@@ -211,7 +218,7 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
             status = emit_state(&e, 0.0, y0, no_work, NAN, err);
     }
 
-    double t_prev = 0.0, theta_prev = theta0;
+    double t_prev = 0.0, theta_prev = theta0, t_k, theta_k;
     int stepped = 0;          /* the last CVode call succeeded */
     while (status == CF_OK) {
         stepped = 0;
@@ -231,8 +238,20 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
                      t >= options->end_time * (1 - 1e-15));
         int stalled = at_root && run.root_of_stop >= 0 && root_info[run.root_of_stop];
         int table_ran_out = at_stop && !ended;
+        int boundary = 0;          /* a revolution of a steady run, going on */
+        if (ended && steady) {
+            double omega = run.prescribed ? 0.0 : NV_Ith_S(in.y, 1), theta_p, alpha;
+            if (run.prescribed)
+                cf_ideal_prescribed(model, t, &theta_p, &omega, &alpha, NULL);
+            const double value[1] = {omega}, scale[1] = {fabs(omega)};
+            converged = cf_steady_record(&watch, value, scale);
+            long done = watch.cycles;
+            if (!converged && done < (long)options->revolutions) {
+                ended = 0;
+                boundary = 1;
+            }
+        }
 
-        double t_k, theta_k;
         int due;
         while (status == CF_OK &&
                (due = cf_output_grid_due(&grid, &in, t_prev, theta_prev, t, theta_now,
@@ -247,10 +266,12 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         if (status != CF_OK)
             break;
         if (ended) {
-            status = emit_at(&e, t, options->end_type == CF_END_REVOLUTIONS ? run.theta_end
-                                                                           : NAN, err);
+            status = emit_at(&e, t, options->end_type != CF_END_TIME ? run.theta_end : NAN,
+                             err);
             break;
         }
+        if (boundary)
+            run.theta_end += two_pi;
         if (stalled) {
             status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
                                   "the crank stopped turning at t = %.9g s, crank "
@@ -278,7 +299,7 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         }
         double fraction = options->end_type == CF_END_TIME
                               ? t / options->end_time
-                              : (theta_now - theta0) / (run.theta_end - theta0);
+                              : (theta_now - theta0) / (options->revolutions * two_pi);
         if (monitor && monitor(fraction, t, theta_now, monitor_user)) {
             status = cf_error_set(err, CF_INTERRUPTED,
                                   "interrupted at t = %.9g s, %.6g revolutions into "
@@ -298,6 +319,9 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         end->t = stepped ? t : t_prev;
         end->theta = stepped ? theta_now : theta_prev;
         end->revolutions = (end->theta - theta0) / two_pi;
+        end->converged = converged;
+        end->speed_change = watch.change[0];
+        end->eccentricity_change = end->film_change = end->pressure_change = 0.0;
     }
     if (stats) {
         memset(stats, 0, sizeof *stats);

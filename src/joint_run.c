@@ -34,6 +34,7 @@
 #include <string.h>
 
 #include "integrator.h"
+#include "steady.h"
 
 #define LUBRICATED_LIMIT 0.999   /* lubricated-only runs stop here */
 
@@ -283,11 +284,22 @@ static double ratio_of(const cf_joint *j, const double *y)
 
 /* ---------------------------------------------------------------- driver */
 
-/* Keeps the film's extremes of a lubricated sample. */
-static void track_extremes(cf_joint_stats *st, const cf_joint_sample *s)
+/* The film's extremes over the current revolution (steady-state runs). */
+typedef struct {
+    double min_h, max_p;
+} cycle_extremes;
+
+/* Keeps the film's extremes of a lubricated sample, over the run and over
+ * the current revolution. */
+static void track_extremes(cf_joint_stats *st, cycle_extremes *cycle,
+                           const cf_joint_sample *s)
 {
-    if (s->mode != CF_MODE_LUBRICATED)
+    if (s->mode != CF_MODE_LUBRICATED) {
+        cycle->min_h = fmin(cycle->min_h, s->h_min);   /* in contact: c (1 - eps*) */
         return;
+    }
+    cycle->min_h = fmin(cycle->min_h, s->h_min);
+    cycle->max_p = fmax(cycle->max_p, s->p_max);
     if (s->h_min < st->min_film_thickness) {
         st->min_film_thickness = s->h_min;
         st->min_film_t = s->t;
@@ -310,6 +322,7 @@ typedef struct {
     double last_t;
     long samples;
     cf_joint_stats *stats;
+    cycle_extremes *cycle;
 } emitter;
 
 static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
@@ -331,7 +344,7 @@ static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
     s.work_load = q[QUAD_LOAD];
     s.work_film = q[QUAD_FILM];
     s.energy_switches = e->energy_switches;
-    track_extremes(e->stats, &s);
+    track_extremes(e->stats, e->cycle, &s);
     e->last_t = t;
     ++e->samples;
     if (e->on_sample && e->on_sample(&s, e->user))
@@ -401,7 +414,9 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     d.eps_margin = fmax(10.0 * options->rtol, 10.0 * options->atol / j->bearing.clearance);
     cf_integrator lub = {0}, contact = {0};
     cf_joint_stats local = {.min_film_thickness = INFINITY, .max_pressure = 0.0};
-    emitter e = {.d = &d, .on_sample = on_sample, .user = sample_user, .stats = &local};
+    cycle_extremes cycle = {.min_h = INFINITY, .max_p = 0.0};
+    emitter e = {.d = &d, .on_sample = on_sample, .user = sample_user, .stats = &local,
+                 .cycle = &cycle};
     switch_history history = {.count = 0};
     cf_status status = cf_run_options_check(options, err);
 
@@ -421,9 +436,15 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     y[2] = j->options.initial_eccentricity[0];
     y[3] = j->options.initial_eccentricity[1];
     d.theta0 = y[0];
-    d.theta_end = y[0] + options->revolutions * two_pi;
+    const int steady = options->end_type == CF_END_STEADY;
+    /* A steady-state run stops at revolution boundaries: the end root marks
+     * each one and moves on while the run goes on. */
+    d.theta_end = y[0] + (steady ? 1.0 : options->revolutions) * two_pi;
+    cf_steady_watch watch;
+    cf_steady_init(&watch, 4, options->steady_tolerance);
+    int converged = 0;
     double theta_now = y[0];
-    int counts_angle = options->end_type == CF_END_REVOLUTIONS ||
+    int counts_angle = options->end_type != CF_END_TIME ||
                        options->grid_type == CF_GRID_ANGLE;
     if (status == CF_OK && counts_angle && !(omega0 > 0.0))
         status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
@@ -434,7 +455,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     /* Roots that do not apply are held at a constant (roots functions keep
      * their number): the end root only for runs measured in revolutions,
      * the stall root only for angle-counted runs. */
-    d.ends_by_angle = options->end_type == CF_END_REVOLUTIONS;
+    d.ends_by_angle = options->end_type != CF_END_TIME;
     d.counts_angle = counts_angle;
     int directions[ROOT_COUNT] = {+1, +1, -1};
     double stop = options->end_type == CF_END_TIME ? options->end_time : INFINITY;
@@ -503,6 +524,28 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                     (flag == CV_TSTOP_RETURN && options->end_type == CF_END_TIME &&
                      t >= options->end_time * (1 - 1e-15));
         int table_ran_out = flag == CV_TSTOP_RETURN && !ended;
+        int boundary = 0;      /* a revolution of a steady run, going on */
+        if (ended && steady) {
+            /* Crank speed and eccentricity where the revolution ends, the
+             * film's extremes over it. */
+            const double *yy = N_VGetArrayPointer(in->y);
+            double omega, alpha;
+            status = cf_joint_speed(j, t, yy, &omega, &alpha, err);
+            if (status != CF_OK)
+                break;
+            double eps = mode == CF_MODE_LUBRICATED
+                             ? ratio_of(j, yy)
+                             : hypot(j->contact_e[0], j->contact_e[1]) / j->bearing.clearance;
+            const double value[4] = {omega, eps, cycle.min_h, cycle.max_p};
+            const double scale[4] = {fabs(omega), 1.0, j->bearing.clearance, cycle.max_p};
+            converged = cf_steady_record(&watch, value, scale);
+            cycle.min_h = INFINITY;
+            cycle.max_p = 0.0;
+            if (!converged && watch.cycles < (long)options->revolutions) {
+                ended = 0;
+                boundary = 1;
+            }
+        }
         int switching = roots[ROOT_MODE] != 0;
         double t_event = t;
         /* A crossing of eps_c that CVODE could not see. */
@@ -537,10 +580,12 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         if (status != CF_OK)
             break;
         if (ended) {
-            status = emit_at(&e, mode, t,
-                             options->end_type == CF_END_REVOLUTIONS ? d.theta_end : NAN, err);
+            status = emit_at(&e, mode, t, options->end_type != CF_END_TIME ? d.theta_end : NAN,
+                             err);
             break;
         }
+        if (boundary)
+            d.theta_end += two_pi;
         if (roots[ROOT_STOP]) {
             status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
                                   "the crank stopped turning at t = %.9g s, %.6g "
@@ -577,7 +622,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                     status = cf_joint_eval_lubricated(j, t_event, ys, &at_event, NULL, err);
                     if (status != CF_OK)
                         break;
-                    track_extremes(&local, &at_event);
+                    track_extremes(&local, &cycle, &at_event);
                     status = to_contact(&d, t_event, ys, y_new, &drive_work, &separation, &ev,
                                         err);
                     if (status != CF_OK)
@@ -678,7 +723,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
             if (status == CF_OK && mode == CF_MODE_CONTACT)
                 status = cf_joint_contact_balance(j, t, &s, &push, &load, &separation, err);
             if (status == CF_OK)
-                track_extremes(&local, &s);
+                track_extremes(&local, &cycle, &s);
             if (status == CF_OK && cf_film_has_memory(j->film)) {
                 status = cf_film_accept(j->film);
                 j->film_accepted_t = t;
@@ -713,6 +758,11 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         end->t = stepped ? t : t_prev;
         end->theta = stepped ? theta_now : theta_prev;
         end->revolutions = (end->theta - d.theta0) / two_pi;
+        end->converged = converged;
+        end->speed_change = watch.change[0];
+        end->eccentricity_change = watch.change[1];
+        end->film_change = watch.change[2];
+        end->pressure_change = watch.change[3];
     }
     cf_integrator_add_stats(&lub, &local.integrator);
     cf_integrator_add_stats(&contact, &local.integrator);

@@ -88,13 +88,21 @@ cf_status cf_ideal_evaluate(const cf_ideal *model, double t, double theta,
 
 /* ---------------------------------------------------------------- running */
 
-typedef enum { CF_END_TIME, CF_END_REVOLUTIONS } cf_end_type;
+/* CF_END_STEADY runs whole revolutions until the periodic steady state:
+ * the cycle-to-cycle changes of the quantities that matter (crank speed at
+ * the start of each revolution; for the clearance joint also the
+ * eccentricity there, the smallest film thickness and the largest pressure
+ * of the revolution) all fall below steady_tolerance, or `revolutions`
+ * (then the maximum) have run without it. */
+typedef enum { CF_END_TIME, CF_END_REVOLUTIONS, CF_END_STEADY } cf_end_type;
 typedef enum { CF_GRID_TIME, CF_GRID_ANGLE } cf_grid_type;
 
 typedef struct {
     cf_end_type end_type;
     double end_time;          /* CF_END_TIME [s] */
-    double revolutions;       /* CF_END_REVOLUTIONS: crank turns from theta(0) */
+    double revolutions;       /* CF_END_REVOLUTIONS: crank turns from theta(0);
+                                 CF_END_STEADY: the most to run (whole) */
+    double steady_tolerance;  /* CF_END_STEADY: relative change per cycle */
     cf_grid_type grid_type;
     double grid_step;         /* [s] or [rad], > 0 */
     double rtol, atol;        /* CVODE tolerances (atol on theta [rad]) */
@@ -103,7 +111,7 @@ typedef struct {
 } cf_run_options;
 
 /* Defaults: 1 revolution, 1 degree grid, rtol 1e-8, atol 1e-10, no step
- * limit, 10^7 steps. */
+ * limit, 10^7 steps, steady tolerance 1e-4. */
 void cf_run_options_default(cf_run_options *options);
 cf_status cf_run_options_check(const cf_run_options *options, cf_error *err);
 
@@ -128,6 +136,11 @@ typedef int (*cf_monitor_fn)(double fraction, double t, double theta, void *user
 typedef struct {
     double t, theta;
     double revolutions;       /* (theta - theta(0)) / 2 pi */
+    /* CF_END_STEADY: whether the steady state was reached, and the last
+     * cycle-to-cycle changes (relative; eccentricity absolute, film
+     * thickness relative to the clearance; 0 where not applicable). */
+    int converged;
+    double speed_change, eccentricity_change, film_change, pressure_change;
 } cf_run_end;
 
 /* Integrates from t = 0 with CVODE (BDF, Newton, dense) and emits samples
