@@ -104,6 +104,29 @@ const cf_bearing *cf_film_bearing(const cf_film *film) { return &film->bearing; 
 long cf_film_solve_count(const cf_film *film) { return film->solves; }
 int cf_film_has_memory(const cf_film *film) { return film->type->accept != NULL; }
 
+size_t cf_film_memory_size(const cf_film *film)
+{
+    return film->type->memory_size ? film->type->memory_size(film->state) : 0;
+}
+
+void cf_film_memory_get(const cf_film *film, double *values)
+{
+    if (film->type->memory_get)
+        film->type->memory_get(film->state, values);
+}
+
+cf_status cf_film_memory_set(cf_film *film, const double *values, size_t n, cf_error *err)
+{
+    size_t expected = cf_film_memory_size(film);
+    if (n != expected)
+        return cf_error_set(err, CF_ERR_INVALID, "the saved film memory has %zu values; the "
+                            "%s film here keeps %zu (a different model or grid?)", n,
+                            film->type->name, expected);
+    if (n == 0)
+        return CF_OK;
+    return film->type->memory_set(film->state, values, err);
+}
+
 cf_status cf_film_solve(cf_film *film, const cf_film_input *in, cf_film_result *result,
                         cf_error *err)
 {

@@ -9,6 +9,9 @@
  */
 #include "crankfilm/ideal.h"
 
+#include "ideal_internal.h"
+#include "state_internal.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +28,7 @@ struct cf_ideal {
     /* A pin resting at a fixed eccentricity: offset of the pin's guide line
      * (d + e_y) and the bore centre's shift from the pin (e_x). */
     double pin_offset, slider_shift;
+    cf_run_state *start, *final;   /* restart: where the next run starts, the last ended */
 };
 
 /* ---------------------------------------------------------------- model */
@@ -72,6 +76,8 @@ void cf_ideal_free(cf_ideal *model)
     if (!model)
         return;
     free(model->speed_integral);
+    cf_run_state_free(model->start);
+    cf_run_state_free(model->final);
     free(model);
 }
 
@@ -94,6 +100,32 @@ cf_status cf_ideal_set_pin_eccentricity(cf_ideal *model, const double e[2], cf_e
     model->pin_offset = offset;
     model->slider_shift = e[0];
     return CF_OK;
+}
+
+cf_status cf_ideal_set_start(cf_ideal *model, const cf_run_state *state, cf_error *err)
+{
+    cf_run_state_free(model->start);
+    model->start = NULL;
+    if (!state)
+        return CF_OK;
+    if (cf_run_state_kind(state) != CF_STATE_IDEAL)
+        return cf_error_set(err, CF_ERR_INVALID, "the saved state is of a clearance-joint "
+                            "run, not of the ideal model");
+    model->start = cf_run_state_copy(state);
+    return model->start ? CF_OK : cf_error_set(err, CF_ERR_NOMEM, "out of memory");
+}
+
+cf_run_state *cf_ideal_final_state(const cf_ideal *model)
+{
+    return model->final ? cf_run_state_copy(model->final) : NULL;
+}
+
+const cf_run_state *cf_ideal_start_state(const cf_ideal *model) { return model->start; }
+
+void cf_ideal_keep_final(cf_ideal *model, cf_run_state *final)
+{
+    cf_run_state_free(model->final);
+    model->final = final;
 }
 
 /* I = J1 + m1 a1^2 + Jf + m2 |G2'|^2 + J2 phi'^2 + m3 x'^2 and

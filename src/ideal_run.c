@@ -20,7 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ideal_internal.h"
 #include "integrator.h"
+#include "state_internal.h"
 #include "steady.h"
 
 enum { QUAD_DRIVE, QUAD_DAMPING, QUAD_LOAD, QUAD_COUNT };
@@ -161,25 +163,41 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
     cf_status status = cf_run_options_check(options, err);
 
     run.prescribed = cf_drive_is_prescribed(d);
-    double y0[2], omega0 = 0.0, alpha0;
+    const cf_run_state *start = cf_ideal_start_state(model);
+    const double *sv = start ? start->values : NULL;
+    double t0 = sv ? sv[ST_T] : 0.0;
+    double y0[2] = {0.0, 0.0}, omega0 = 0.0, alpha0;
+    double work0[QUAD_COUNT] = {0.0, 0.0, 0.0};
     if (run.prescribed) {
         if (status == CF_OK)
-            status = cf_ideal_prescribed(model, 0.0, &y0[0], &omega0, &alpha0, err);
+            status = cf_ideal_prescribed(model, t0, &y0[0], &omega0, &alpha0, err);
     } else {
         y0[0] = d->initial_angle;
         y0[1] = omega0 = d->initial_speed;
     }
-    const double theta0 = y0[0];
-    theta_now = theta0;
+    if (sv) {   /* continuing: the state, work and bookkeeping reached */
+        y0[0] = sv[ST_Y];
+        if (!run.prescribed)
+            y0[1] = omega0 = sv[ST_Y + 1];
+        for (int i = 0; i < QUAD_COUNT; ++i)
+            work0[i] = sv[ST_WORK + i];
+    }
+    const double theta0 = sv ? sv[ST_THETA0] : y0[0];
+    theta_now = y0[0];
     const int steady = options->end_type == CF_END_STEADY;
     /* A steady-state run stops at revolution boundaries: the end root marks
      * each one and moves on if the run goes on. */
-    run.theta_end = theta0 + (steady ? 1.0 : options->revolutions) * two_pi;
+    run.theta_end = sv ? sv[ST_THETA_END]
+                       : theta0 + (steady ? 1.0 : options->revolutions) * two_pi;
     cf_steady_watch watch;
     cf_steady_init(&watch, 1, options->steady_tolerance);
+    if (sv) {
+        watch.cycles = (long)sv[ST_STEADY_CYCLES];
+        watch.previous[0] = sv[ST_STEADY_PREVIOUS];
+    }
     int converged = 0;
     cf_output_grid grid = {.type = options->grid_type, .step = options->grid_step,
-                           .theta0 = theta0, .next = 1};
+                           .theta0 = theta0, .next = sv ? (long)sv[ST_GRID_NEXT] : 1};
 
     /* An angle grid or an end after revolutions counts crank angle forward. */
     int counts_angle = options->end_type != CF_END_TIME ||
@@ -200,14 +218,13 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
             run.root_of_stop = n_roots;
             directions[n_roots++] = -1;
         }
-        const double no_work[QUAD_COUNT] = {0.0, 0.0, 0.0};
         cf_integrator_setup setup = {
             .n = run.prescribed ? 1 : 2, .n_quad = QUAD_COUNT, .n_roots = n_roots,
             .rhs = rhs, .quad_rhs = quadrature_rhs, .roots = roots,
             .root_directions = directions, .user = &run, .rtol = options->rtol,
             .atol = options->atol, .max_step = options->max_step,
         };
-        status = cf_integrator_init(&in, &setup, 0.0, y0, no_work, err);
+        status = cf_integrator_init(&in, &setup, t0, y0, work0, err);
         /* Never step past the end of the run or of a speed table. */
         double stop = options->end_type == CF_END_TIME ? options->end_time : INFINITY;
         if (d->type == CF_DRIVE_SPEED_TABLE && cf_table_last(d->speed_table) < stop)
@@ -215,10 +232,11 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         if (status == CF_OK && isfinite(stop))
             status = cf_integrator_stop_time(&in, stop, err);
         if (status == CF_OK)
-            status = emit_state(&e, 0.0, y0, no_work, NAN, err);
+            status = emit_state(&e, t0, y0, work0, NAN, err);
     }
 
-    double t_prev = 0.0, theta_prev = theta0, t_k, theta_k;
+    double t_prev = t0, theta_prev = y0[0], t_k, theta_k;
+    t = t0;
     int stepped = 0;          /* the last CVode call succeeded */
     while (status == CF_OK) {
         stepped = 0;
@@ -322,6 +340,31 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         end->converged = converged;
         end->speed_change = watch.change[0];
         end->eccentricity_change = end->film_change = end->pressure_change = 0.0;
+    }
+    /* The state reached, to continue from. */
+    cf_run_state *final = cf_run_state_new(CF_STATE_IDEAL, 0);
+    if (final) {
+        double *v = final->values, y_end[2] = {y0[0], y0[1]};
+        double q_end[QUAD_COUNT] = {work0[0], work0[1], work0[2]};
+        double t_end = t0;
+        if (in.cvode && (stepped || t_prev > t0)) {
+            t_end = stepped ? t : t_prev;
+            if (cf_integrator_interpolate(&in, t_end, y_end, q_end, NULL) != CF_OK)
+                t_end = t0;
+        }
+        if (run.prescribed)
+            y_end[1] = 0.0;
+        v[ST_T] = t_end;
+        v[ST_THETA0] = theta0;
+        v[ST_Y] = y_end[0];
+        v[ST_Y + 1] = y_end[1];
+        for (int i = 0; i < QUAD_COUNT; ++i)
+            v[ST_WORK + i] = q_end[i];
+        v[ST_THETA_END] = run.theta_end;
+        v[ST_STEADY_CYCLES] = (double)watch.cycles;
+        v[ST_STEADY_PREVIOUS] = watch.previous[0];
+        v[ST_GRID_NEXT] = (double)grid.next;
+        cf_ideal_keep_final(model, final);
     }
     if (stats) {
         memset(stats, 0, sizeof *stats);

@@ -17,6 +17,7 @@
  * Contact mode: the rigid mechanism of ideal.c with the pin at e*.
  */
 #include "joint_internal.h"
+#include "state_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -101,10 +102,40 @@ void cf_joint_free(cf_joint *joint)
         return;
     cf_film_free(joint->film);
     cf_ideal_free(joint->rigid);
+    cf_run_state_free(joint->start);
+    cf_run_state_free(joint->final);
     free(joint);
 }
 
 const cf_film *cf_joint_film(const cf_joint *joint) { return joint->film; }
+
+cf_status cf_joint_set_start(cf_joint *joint, const cf_run_state *state, cf_error *err)
+{
+    cf_run_state_free(joint->start);
+    joint->start = NULL;
+    if (!state)
+        return CF_OK;
+    if (cf_run_state_kind(state) != CF_STATE_JOINT)
+        return cf_error_set(err, CF_ERR_INVALID, "the saved state is of an ideal-model "
+                            "run, not of a clearance joint");
+    size_t n;
+    const double *v = cf_run_state_values(state, &n);
+    if ((size_t)v[ST_FILM_COUNT] != cf_film_memory_size(joint->film))
+        return cf_error_set(err, CF_ERR_INVALID, "the saved state's film memory has %zu "
+                            "values; this joint's %s film keeps %zu (a different film "
+                            "model or grid?)", (size_t)v[ST_FILM_COUNT],
+                            cf_film_name(joint->film), cf_film_memory_size(joint->film));
+    if (v[ST_MODE] != CF_MODE_LUBRICATED && v[ST_MODE] != CF_MODE_CONTACT)
+        return cf_error_set(err, CF_ERR_INVALID, "the saved state's mode %g is neither "
+                            "lubricated nor contact", v[ST_MODE]);
+    joint->start = cf_run_state_copy(state);
+    return joint->start ? CF_OK : cf_error_set(err, CF_ERR_NOMEM, "out of memory");
+}
+
+cf_run_state *cf_joint_final_state(const cf_joint *joint)
+{
+    return joint->final ? cf_run_state_copy(joint->final) : NULL;
+}
 
 cf_status cf_joint_speed(const cf_joint *j, double t, const double *y, double *omega,
                          double *alpha, cf_error *err)

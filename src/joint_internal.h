@@ -30,6 +30,7 @@ struct cf_joint {
     double contact_e[2];        /* e* of the current contact */
     double film_accepted_t;     /* time of the film's accepted state */
     cf_film_result film_result; /* of the last solve */
+    cf_run_state *start, *final;/* restart: where the next run starts, the last ended */
     /* The last lubricated evaluation: CVODES asks for the right-hand side,
      * the quadratures and the roots at the same (t, y), and each would
      * otherwise solve the film again. */

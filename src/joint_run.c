@@ -34,6 +34,7 @@
 #include <string.h>
 
 #include "integrator.h"
+#include "state_internal.h"
 #include "steady.h"
 
 #define LUBRICATED_LIMIT 0.999   /* lubricated-only runs stop here */
@@ -410,7 +411,7 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     driver d = {.j = j, .options = options, .hybrid = j->options.model == CF_JOINT_HYBRID};
     d.eps_limit = d.hybrid ? j->options.critical_eccentricity : LUBRICATED_LIMIT;
     d.eps_threshold = d.eps_limit;
-    d.hold_until = -INFINITY;
+    d.hold_until = -1e300;   /* no hold (finite, so a saved state stays finite) */
     d.eps_margin = fmax(10.0 * options->rtol, 10.0 * options->atol / j->bearing.clearance);
     cf_integrator lub = {0}, contact = {0};
     cf_joint_stats local = {.min_film_thickness = INFINITY, .max_pressure = 0.0};
@@ -420,28 +421,48 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     switch_history history = {.count = 0};
     cf_status status = cf_run_options_check(options, err);
 
-    /* Initial state: the rigid motion with the pin at its initial e. */
+    /* Initial state: the rigid motion with the pin at its initial e, or
+     * where a saved run stopped. */
+    const double *sv = j->start ? j->start->values : NULL;
+    const double t0 = sv ? sv[ST_T] : 0.0;
     double y[LUB_STATES] = {0}, q[QUAD_COUNT] = {0};
     double omega0 = drive->initial_speed, alpha0;
+    cf_joint_mode mode = sv ? (cf_joint_mode)sv[ST_MODE] : CF_MODE_LUBRICATED;
     if (status == CF_OK && cf_drive_is_prescribed(drive))
-        status = cf_ideal_prescribed(j->rigid, 0.0, &y[0], &omega0, &alpha0, err);
+        status = cf_ideal_prescribed(j->rigid, t0, &y[0], &omega0, &alpha0, err);
     else
         y[0] = drive->initial_angle;
     y[1] = omega0;
-    if (status == CF_OK) {
-        j->contact_e[0] = j->options.initial_eccentricity[0];
-        j->contact_e[1] = j->options.initial_eccentricity[1];
-        status = cf_ideal_set_pin_eccentricity(j->rigid, j->contact_e, err);
+    y[2] = j->contact_e[0] = j->options.initial_eccentricity[0];
+    y[3] = j->contact_e[1] = j->options.initial_eccentricity[1];
+    cf_steady_watch watch;
+    cf_steady_init(&watch, 4, options->steady_tolerance);
+    if (sv) {
+        memcpy(y, sv + ST_Y, sizeof y);
+        memcpy(q, sv + ST_WORK, sizeof q);
+        if (!cf_drive_is_prescribed(drive))
+            omega0 = y[1];
+        j->contact_e[0] = sv[ST_CONTACT_E];
+        j->contact_e[1] = sv[ST_CONTACT_E + 1];
+        e.energy_switches = sv[ST_ENERGY_SWITCHES];
+        d.hold_until = sv[ST_HOLD_UNTIL];
+        d.eps_threshold = sv[ST_EPS_THRESHOLD];
+        watch.cycles = (long)sv[ST_STEADY_CYCLES];
+        memcpy(watch.previous, sv + ST_STEADY_PREVIOUS, sizeof watch.previous);
+        cycle.min_h = sv[ST_CYCLE_MIN_H];
+        cycle.max_p = sv[ST_CYCLE_MAX_P];
+        if (status == CF_OK)
+            status = cf_film_memory_set(j->film, sv + ST_FIXED,
+                                        (size_t)sv[ST_FILM_COUNT], err);
     }
-    y[2] = j->options.initial_eccentricity[0];
-    y[3] = j->options.initial_eccentricity[1];
-    d.theta0 = y[0];
+    if (status == CF_OK)
+        status = cf_ideal_set_pin_eccentricity(j->rigid, j->contact_e, err);
+    d.theta0 = sv ? sv[ST_THETA0] : y[0];
     const int steady = options->end_type == CF_END_STEADY;
     /* A steady-state run stops at revolution boundaries: the end root marks
      * each one and moves on while the run goes on. */
-    d.theta_end = y[0] + (steady ? 1.0 : options->revolutions) * two_pi;
-    cf_steady_watch watch;
-    cf_steady_init(&watch, 4, options->steady_tolerance);
+    d.theta_end = sv ? sv[ST_THETA_END]
+                     : y[0] + (steady ? 1.0 : options->revolutions) * two_pi;
     int converged = 0;
     double theta_now = y[0];
     int counts_angle = options->end_type != CF_END_TIME ||
@@ -481,28 +502,28 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     contact_setup.quad_rhs = contact_quad;
     contact_setup.roots = contact_roots;
 
-    j->film_accepted_t = 0.0;
+    j->film_accepted_t = sv ? sv[ST_FILM_ACCEPTED_T] : t0;
     cf_joint_forget(j);
+    cf_integrator *in = mode == CF_MODE_LUBRICATED ? &lub : &contact;
     if (status == CF_OK)
-        status = cf_integrator_init(&lub, &lub_setup, 0.0, y, q, err);
+        status = cf_integrator_init(in, mode == CF_MODE_LUBRICATED ? &lub_setup : &contact_setup,
+                                    t0, y, q, err);
     if (status == CF_OK && isfinite(stop))
-        status = cf_integrator_stop_time(&lub, stop, err);
-    if (status == CF_OK && cf_film_has_memory(j->film)) {
+        status = cf_integrator_stop_time(in, stop, err);
+    if (status == CF_OK && !sv && cf_film_has_memory(j->film)) {
         cf_joint_sample s;   /* the film starts in its steady state */
-        status = cf_joint_eval_lubricated(j, 0.0, y, &s, NULL, err);
+        status = cf_joint_eval_lubricated(j, t0, y, &s, NULL, err);
         if (status == CF_OK)
             status = cf_film_accept(j->film);
         cf_joint_forget(j);
     }
-    e.in = &lub;
+    e.in = in;
     if (status == CF_OK)
-        status = emit(&e, CF_MODE_LUBRICATED, 0.0, y, q, NAN, err);
+        status = emit(&e, mode, t0, y, q, NAN, err);
 
     cf_output_grid grid = {.type = options->grid_type, .step = options->grid_step,
-                           .theta0 = d.theta0, .next = 1};
-    cf_joint_mode mode = CF_MODE_LUBRICATED;
-    cf_integrator *in = &lub;
-    double t = 0.0, t_prev = 0.0, theta_prev = d.theta0, contact_since = 0.0;
+                           .theta0 = d.theta0, .next = sv ? (long)sv[ST_GRID_NEXT] : 1};
+    double t = t0, t_prev = t0, theta_prev = y[0], contact_since = t0;
     int stepped = 0;
     long steps_total = 0;
 
@@ -642,7 +663,9 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                     /* The pin starts on the event's own boundary: a hair of
                      * integration noise must not count as a new crossing. */
                     d.eps_threshold = fmax(d.eps_limit, ev.eccentricity_ratio) + d.eps_margin;
-                    if (status == CF_OK)
+                    if (status == CF_OK && !lub.cvode)   /* a run restarted in contact */
+                        status = cf_integrator_init(&lub, &lub_setup, t_event, y_new, qs, err);
+                    else if (status == CF_OK)
                         status = cf_integrator_reinit(&lub, t_event, y_new, qs, err);
                     local.time_in_contact += t_event - contact_since;
                     in = e.in = &lub;
@@ -763,6 +786,41 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         end->eccentricity_change = watch.change[1];
         end->film_change = watch.change[2];
         end->pressure_change = watch.change[3];
+    }
+    /* The state reached, to continue from. */
+    size_t memory = cf_film_memory_size(j->film);
+    cf_run_state *final = cf_run_state_new(CF_STATE_JOINT, memory);
+    if (final) {
+        double *v = final->values, y_end[LUB_STATES], q_end[QUAD_COUNT];
+        double t_end = stepped ? t : t_prev;
+        memcpy(y_end, y, sizeof y_end);
+        memcpy(q_end, q, sizeof q_end);
+        if (in->cvode && t_end > t0 &&
+            cf_integrator_interpolate(in, t_end, y_end, q_end, NULL) != CF_OK)
+            t_end = t0;
+        if (mode == CF_MODE_CONTACT)
+            for (int i = CONTACT_STATES; i < LUB_STATES; ++i)
+                y_end[i] = 0.0;
+        v[ST_T] = t_end;
+        v[ST_THETA0] = d.theta0;
+        v[ST_MODE] = (double)mode;
+        memcpy(v + ST_Y, y_end, sizeof y_end);
+        v[ST_CONTACT_E] = j->contact_e[0];
+        v[ST_CONTACT_E + 1] = j->contact_e[1];
+        memcpy(v + ST_WORK, q_end, sizeof q_end);
+        v[ST_ENERGY_SWITCHES] = e.energy_switches;
+        v[ST_FILM_ACCEPTED_T] = j->film_accepted_t;
+        v[ST_HOLD_UNTIL] = d.hold_until;
+        v[ST_EPS_THRESHOLD] = d.eps_threshold;
+        v[ST_THETA_END] = d.theta_end;
+        v[ST_STEADY_CYCLES] = (double)watch.cycles;
+        memcpy(v + ST_STEADY_PREVIOUS, watch.previous, sizeof watch.previous);
+        v[ST_CYCLE_MIN_H] = isfinite(cycle.min_h) ? cycle.min_h : 1e300;
+        v[ST_CYCLE_MAX_P] = cycle.max_p;
+        v[ST_GRID_NEXT] = (double)grid.next;
+        cf_film_memory_get(j->film, v + ST_FIXED);
+        cf_run_state_free(j->final);
+        j->final = final;
     }
     cf_integrator_add_stats(&lub, &local.integrator);
     cf_integrator_add_stats(&contact, &local.integrator);

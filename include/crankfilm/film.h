@@ -107,6 +107,12 @@ typedef struct {
     cf_status (*fields)(const void *state, const double **pressure,
                         const double **fraction, size_t *n_alpha, size_t *n_z);
     void (*free)(void *state);
+    /* The accepted memory (JFO: the film-fraction field), to save a run and
+     * continue it: its size in doubles, a copy out, and a copy in.  NULL
+     * for models without memory. */
+    size_t (*memory_size)(const void *state);
+    void (*memory_get)(const void *state, double *values);
+    cf_status (*memory_set)(void *state, const double *values, cf_error *err);
 } cf_film_type;
 
 extern const cf_film_type *const cf_film_short;   /* Ocvirk, L/D -> 0 */
@@ -135,6 +141,11 @@ cf_status cf_film_fields(const cf_film *film, const double **pressure,
 
 /* Non-zero when the model carries state between accepted solves (JFO). */
 int cf_film_has_memory(const cf_film *film);
+
+/* The accepted memory as doubles (0 values for films without memory). */
+size_t cf_film_memory_size(const cf_film *film);
+void cf_film_memory_get(const cf_film *film, double *values);
+cf_status cf_film_memory_set(cf_film *film, const double *values, size_t n, cf_error *err);
 
 /* Number of solves since creation (statistics). */
 long cf_film_solve_count(const cf_film *film);

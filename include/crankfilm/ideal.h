@@ -19,6 +19,7 @@
 
 #include "crankfilm/kinematics.h"
 #include "crankfilm/mechanism.h"
+#include "crankfilm/state.h"
 #include "crankfilm/status.h"
 
 #ifdef __cplusplus
@@ -143,7 +144,15 @@ typedef struct {
     double speed_change, eccentricity_change, film_change, pressure_change;
 } cf_run_end;
 
-/* Integrates from t = 0 with CVODE (BDF, Newton, dense) and emits samples
+/* The next run continues from `state` (copied): one this model's runs
+ * ended in, or one read back from a file.  NULL starts at t = 0 again. */
+cf_status cf_ideal_set_start(cf_ideal *model, const cf_run_state *state, cf_error *err);
+
+/* The state the last run ended in (a copy the caller frees), NULL before
+ * any run. */
+cf_run_state *cf_ideal_final_state(const cf_ideal *model);
+
+/* Integrates from t = 0 (or the start state) with CVODE (BDF, Newton, dense) and emits samples
  * on the output grid, the first at t = 0 and the last at the end.  Work
  * integrals are CVODE quadratures.  On failure or interruption every sample
  * emitted so far stands, `end` says where it stopped and err says why. */

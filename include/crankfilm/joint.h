@@ -27,6 +27,7 @@
 #include "crankfilm/ideal.h"
 #include "crankfilm/kinematics.h"
 #include "crankfilm/mechanism.h"
+#include "crankfilm/state.h"
 #include "crankfilm/status.h"
 
 #ifdef __cplusplus
@@ -130,7 +131,16 @@ cf_status cf_joint_create(const cf_mechanism *mechanism, const cf_drive *drive,
 void cf_joint_free(cf_joint *joint);
 const cf_film *cf_joint_film(const cf_joint *joint);
 
-/* Integrates from t = 0 (CVODES BDF, dense Newton), emitting samples on the
+/* The next run continues from `state` (copied): one this joint's runs
+ * ended in, or one read back from a file (the same case).  NULL starts at
+ * t = 0 again. */
+cf_status cf_joint_set_start(cf_joint *joint, const cf_run_state *state, cf_error *err);
+
+/* The state the last run ended in (a copy the caller frees), NULL before
+ * any run. */
+cf_run_state *cf_joint_final_state(const cf_joint *joint);
+
+/* Integrates from t = 0 or the start state (CVODES BDF, dense Newton), emitting samples on the
  * output grid and every switch as it happens.  On failure or interruption
  * the samples and switches emitted so far stand, `end` says where the run
  * stopped, err why. */

@@ -1,0 +1,78 @@
+/*
+ * Run states (state.h).
+ */
+#include "state_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+cf_run_state *cf_run_state_new(cf_state_kind kind, size_t film)
+{
+    cf_run_state *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->n = ST_FIXED + film;
+    s->values = calloc(s->n, sizeof *s->values);
+    if (!s->values) {
+        free(s);
+        return NULL;
+    }
+    s->values[ST_MAGIC] = CF_STATE_MAGIC;
+    s->values[ST_VERSION] = CF_STATE_VERSION;
+    s->values[ST_KIND] = (double)kind;
+    s->values[ST_FILM_COUNT] = (double)film;
+    return s;
+}
+
+void cf_run_state_free(cf_run_state *state)
+{
+    if (!state)
+        return;
+    free(state->values);
+    free(state);
+}
+
+cf_state_kind cf_run_state_kind(const cf_run_state *s) { return (cf_state_kind)s->values[ST_KIND]; }
+double cf_run_state_time(const cf_run_state *s) { return s->values[ST_T]; }
+double cf_run_state_theta(const cf_run_state *s) { return s->values[ST_Y]; }
+
+const double *cf_run_state_values(const cf_run_state *s, size_t *n)
+{
+    *n = s->n;
+    return s->values;
+}
+
+cf_run_state *cf_run_state_copy(const cf_run_state *s)
+{
+    cf_run_state *c = cf_run_state_new(cf_run_state_kind(s), s->n - ST_FIXED);
+    if (c)
+        memcpy(c->values, s->values, s->n * sizeof *s->values);
+    return c;
+}
+
+cf_status cf_run_state_from_values(const double *v, size_t n, cf_run_state **state,
+                                   cf_error *err)
+{
+    *state = NULL;
+    if (n < ST_FIXED || v[ST_MAGIC] != CF_STATE_MAGIC)
+        return cf_error_set(err, CF_ERR_INVALID, "not a crankfilm run state (%zu values)", n);
+    if (v[ST_VERSION] != CF_STATE_VERSION)
+        return cf_error_set(err, CF_ERR_INVALID, "run state layout %g: this crankfilm "
+                            "reads layout %g", v[ST_VERSION], CF_STATE_VERSION);
+    if (v[ST_KIND] != CF_STATE_IDEAL && v[ST_KIND] != CF_STATE_JOINT)
+        return cf_error_set(err, CF_ERR_INVALID, "run state of unknown kind %g", v[ST_KIND]);
+    double film = v[ST_FILM_COUNT];
+    if (!(film >= 0 && film == floor(film) && (size_t)film == n - ST_FIXED))
+        return cf_error_set(err, CF_ERR_INVALID, "run state holds %zu values but says its "
+                            "film memory has %g", n, film);
+    for (size_t i = 0; i < n; ++i)
+        if (!isfinite(v[i]))
+            return cf_error_set(err, CF_ERR_INVALID, "run state value %zu is not finite", i);
+    cf_run_state *s = cf_run_state_new((cf_state_kind)v[ST_KIND], n - ST_FIXED);
+    if (!s)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for a run state");
+    memcpy(s->values, v, n * sizeof *v);
+    *state = s;
+    return CF_OK;
+}

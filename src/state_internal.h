@@ -1,0 +1,43 @@
+/*
+ * Layout of a run state (private; state.c, ideal_run.c, joint_run.c).
+ *
+ * values[0] = magic, [1] = layout version, [2] = kind, then the fields
+ * below in order, then (joint) the film's memory.
+ */
+#ifndef CRANKFILM_STATE_INTERNAL_H
+#define CRANKFILM_STATE_INTERNAL_H
+
+#include "crankfilm/state.h"
+
+#define CF_STATE_MAGIC 4.2039e7       /* "crankfilm state", a number no field takes */
+#define CF_STATE_VERSION 1.0
+
+enum {
+    ST_MAGIC, ST_VERSION, ST_KIND,
+    ST_T, ST_THETA0, ST_MODE,
+    ST_Y,                              /* 6 values */
+    ST_CONTACT_E = ST_Y + 6,           /* 2 */
+    ST_WORK = ST_CONTACT_E + 2,        /* 4: drive, damping, load, film */
+    ST_ENERGY_SWITCHES = ST_WORK + 4,
+    ST_FILM_ACCEPTED_T,
+    ST_HOLD_UNTIL,
+    ST_EPS_THRESHOLD,
+    ST_THETA_END,                      /* next revolution boundary / end */
+    ST_STEADY_CYCLES,
+    ST_STEADY_PREVIOUS,                /* 4 */
+    ST_CYCLE_MIN_H = ST_STEADY_PREVIOUS + 4,
+    ST_CYCLE_MAX_P,
+    ST_GRID_NEXT,
+    ST_FILM_COUNT,
+    ST_FIXED                           /* number of fixed fields; film memory follows */
+};
+
+struct cf_run_state {
+    size_t n;
+    double *values;
+};
+
+/* A zeroed state of the given kind with room for `film` memory values. */
+cf_run_state *cf_run_state_new(cf_state_kind kind, size_t film);
+
+#endif
