@@ -192,14 +192,26 @@ static cf_status to_contact(driver *d, double t, const double *y, double *y_cont
     cf_status status = cf_joint_eval_lubricated(j, t, y, &s, NULL, err);
     if (status != CF_OK)
         return status;
-    status = cf_ideal_set_pin_eccentricity(j->rigid, s.e, err);
+    /* The pin rests on the eps_c circle: the event is located to the
+     * integrator's tolerance (and a segment that starts on the boundary
+     * watches a hair above it), so e is put back on the circle; the shift
+     * is at most 10 rtol of the clearance, and it keeps every contact, and
+     * every return, exactly at eps_c instead of creeping outwards. */
+    double e_star[2] = {s.e[0], s.e[1]};
+    if (d->hybrid && s.eccentricity_ratio > 0.0) {
+        double scale = d->eps_limit / s.eccentricity_ratio;
+        e_star[0] *= scale;
+        e_star[1] *= scale;
+    }
+    status = cf_ideal_set_pin_eccentricity(j->rigid, e_star, err);
     if (status != CF_OK)
         return status;
-    j->contact_e[0] = s.e[0];
-    j->contact_e[1] = s.e[1];
+    j->contact_e[0] = e_star[0];
+    j->contact_e[1] = e_star[1];
 
     cf_kinematics k;
-    status = cf_kinematics_eval(m, m->offset + s.e[1], s.e[0], s.theta, 0.0, 0.0, &k, err);
+    status = cf_kinematics_eval(m, m->offset + e_star[1], e_star[0], s.theta, 0.0, 0.0, &k,
+                                err);
     if (status != CF_OK)
         return status;
     const double r = m->crank_length, l = m->rod_length, a2 = m->rod_cg;
@@ -245,7 +257,7 @@ static cf_status to_contact(driver *d, double t, const double *y, double *y_cont
                             .velocity_before = {s.omega, s.phi_dot, s.x_dot},
                             .velocity_after = {omega_plus, k.phi_d1 * omega_plus,
                                                k.x_d1 * omega_plus},
-                            .e = {s.e[0], s.e[1]}};
+                            .e = {e_star[0], e_star[1]}};
     cf_joint_sample c;
     status = cf_joint_eval_contact(j, t, y_contact, &c, err);
     if (status == CF_OK)

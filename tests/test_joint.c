@@ -208,9 +208,10 @@ static void energy_and_switches(void)
         CHECK(w.worst_balance <= 1e-5 * drive_work);
         CHECK(sw.lost > 0.0);                 /* a plastic impact loses energy */
         /* Events: eps_c to the event tolerance; a pin released on its own
-         * boundary may start each later event up to 10 rtol higher
-         * (joint_run.c), over at most chatter_switches events. */
-        CHECK(sw.worst_eps <= 8 * 10 * o.rtol + 1e-9);
+         * boundary watches for its next entry a margin higher, 10 rtol or
+         * 10 atol/c if larger (joint_run.c). */
+        double margin = fmax(10 * o.rtol, 10 * o.atol / pin_a.clearance);
+        CHECK(sw.worst_eps <= 1.01 * margin);
         CHECK(sw.worst_jump <= 1e-12 * (5000 * rpm));
         if (i == 1)
             CHECK(sw.worst_momentum <= 1e-12 * sw.momentum_scale);
@@ -368,9 +369,10 @@ static void every_film_model(void)
                stats.integrator.wall_seconds);
         CHECK(status == CF_OK);
         CHECK(w.samples == 1081);
-        /* eps stays below eps_c plus the event allowance (10 rtol a switch
-         * over at most chatter_switches switches, joint_run.c). */
-        CHECK(w.min_h >= pin_a.clearance * (1 - 0.9 - 8 * 10 * o.rtol));
+        /* eps stays below eps_c plus the event allowance (10 rtol for a
+         * segment that starts on the boundary, joint_run.c). */
+        double margin = fmax(10 * o.rtol, 10 * o.atol / pin_a.clearance);
+        CHECK(w.min_h >= pin_a.clearance * (1 - 0.9 - 1.01 * margin));
     }
 }
 
