@@ -1,6 +1,7 @@
 # crankfilm — the commands a user needs:
 #
-#   make demo      build, run the two reference cases, plot them (out/case-*/plots)
+#   make demo      build, run the two reference cases (the hybrid lubricated
+#                  pin beside the ideal mechanism), plot them (out/case-*/plots)
 #   make test      build with warnings as errors and run the test suite, then
 #                  again under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make install   install the library, headers, pkg-config file and program
@@ -32,7 +33,8 @@ demo:
 	$(CRANKFILM) run examples/case-b.ini -o out/case-b
 	$(CRANKFILM) plot out/case-b
 	@echo
-	@echo "demo results: out/case-a/ and out/case-b/ (timeseries.csv, summary.json, resolved.ini)"
+	@echo "demo results: out/case-a/ and out/case-b/ (timeseries.csv: the hybrid joint,"
+	@echo "              timeseries-ideal.csv, switches.csv, summary.json, fields.h5, resolved.ini)"
 	@echo "plots:        out/case-a/plots/*.png and out/case-b/plots/*.png"
 
 test:

@@ -512,7 +512,9 @@ static int build_joint_results(cJSON *r, const cf_joint_summary *m, const cf_joi
          cf_json_number(en, "film_work_J", m->friction_energy_run) &&
          cf_json_number(en, "switch_losses_J", m->switch_energy_lost) &&
          cf_json_number(en, "residual_relative",
-                        scale > 0 ? m->mechanism.energy_residual_max / scale : NAN);
+                        scale > 0 ? m->mechanism.energy_residual_max / scale : NAN) &&
+         cf_json_number(en, "residual_per_drive_work",
+                        m->drive_work != 0 ? m->mechanism.energy_residual_max / fabs(m->drive_work) : NAN);
 
     cJSON *film = cf_json_object(r, "film");
     ok = ok && film && add_extreme(film, "h_min", "min_m", &m->h_min) &&
