@@ -19,6 +19,7 @@
 #include "film_closed.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #include "crankfilm/mechanism.h"   /* CF_PI */
 
@@ -142,4 +143,55 @@ void cf_closed_finish(const cf_bearing *b, const cf_film_input *in,
     res->h_min_angle = loc->psi;
     res->converged = 1;       /* closed form: nothing to iterate */
     res->iterations = 0;
+}
+
+cf_status cf_closed_alloc(const char *model, const cf_film_options *o, void **state,
+                          cf_error *err)
+{
+    if (o->cavitation != CF_CAVITATION_GUMBEL)
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "the %s-bearing model has Gümbel cavitation only, not %s", model,
+                            cf_cavitation_name(o->cavitation));
+    if (o->supply.enabled)
+        return cf_error_set(err, CF_ERR_INVALID,
+                            "the %s-bearing model cannot represent an oil supply feature: "
+                            "use the fvm model", model);
+    if (o->store_fields && (o->n_alpha < 4 || o->n_z < 1))
+        return cf_error_set(err, CF_ERR_INVALID, "pressure field grid %zu x %zu: expected "
+                            "at least 4 x 1", o->n_alpha, o->n_z);
+    cf_closed_state *s = calloc(1, sizeof *s);
+    if (!s)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the %s-bearing film", model);
+    s->options = *o;
+    if (o->store_fields) {
+        s->pressure = calloc(o->n_alpha * o->n_z, sizeof *s->pressure);
+        if (!s->pressure) {
+            free(s);
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the pressure field");
+        }
+    }
+    *state = s;
+    return CF_OK;
+}
+
+void cf_closed_free(void *state)
+{
+    cf_closed_state *s = state;
+    if (s)
+        free(s->pressure);
+    free(s);
+}
+
+cf_status cf_closed_fields(const void *state, const double **pressure,
+                           const double **fraction, size_t *n_alpha, size_t *n_z)
+{
+    const cf_closed_state *s = state;
+    if (!s->pressure)
+        return CF_ERR_INVALID;
+    *pressure = s->pressure;
+    if (fraction)
+        *fraction = NULL;
+    *n_alpha = s->options.n_alpha;
+    *n_z = s->options.n_z;
+    return CF_OK;
 }

@@ -42,4 +42,19 @@ void cf_closed_finish(const cf_bearing *bearing, const cf_film_input *input,
                       const cf_line_of_centres *loc, double radial, double tangential,
                       cf_film_result *result);
 
+/* The state both closed-form models keep: their options and, when asked
+ * for, the pressure field tabulated on the n_alpha x n_z grid. */
+typedef struct {
+    cf_film_options options;
+    double *pressure;
+} cf_closed_state;
+
+/* Checks that the model (named for messages) can do what the options ask
+ * (Gümbel only, no supply, a sensible field grid) and allocates its state. */
+cf_status cf_closed_alloc(const char *model, const cf_film_options *options, void **state,
+                          cf_error *err);
+void cf_closed_free(void *state);
+cf_status cf_closed_fields(const void *state, const double **pressure,
+                           const double **fraction, size_t *n_alpha, size_t *n_z);
+
 #endif

@@ -36,10 +36,6 @@
 #include "crankfilm/mechanism.h"   /* CF_PI */
 #include "film_closed.h"
 
-typedef struct {
-    cf_film_options options;
-    double *pressure;            /* n_alpha x n_z when options.store_fields */
-} long_state;
 
 /* p(x) - p0 in units of k: integral from 0 to x of dp/dx / k. */
 typedef struct {
@@ -55,40 +51,10 @@ static double profile(const long_profile *lp, double x)
 }
 
 static cf_status long_alloc(const cf_bearing *b, const cf_film_options *o, void **state,
-                            cf_error *err)
+                             cf_error *err)
 {
-    if (o->cavitation != CF_CAVITATION_GUMBEL)
-        return cf_error_set(err, CF_ERR_INVALID,
-                            "the long-bearing model has Gümbel cavitation only, not %s",
-                            cf_cavitation_name(o->cavitation));
-    if (o->supply.enabled)
-        return cf_error_set(err, CF_ERR_INVALID,
-                            "the long-bearing model cannot represent an oil supply "
-                            "feature: use the fvm model");
-    if (o->store_fields && (o->n_alpha < 4 || o->n_z < 1))
-        return cf_error_set(err, CF_ERR_INVALID, "pressure field grid %zu x %zu: "
-                            "expected at least 4 x 1", o->n_alpha, o->n_z);
-    long_state *s = calloc(1, sizeof *s);
-    if (!s)
-        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the long-bearing film");
-    s->options = *o;
-    if (o->store_fields) {
-        s->pressure = calloc(o->n_alpha * o->n_z, sizeof *s->pressure);
-        if (!s->pressure) {
-            free(s);
-            return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the pressure field");
-        }
-    }
-    *state = s;
-    return CF_OK;
-}
-
-static void long_free(void *state)
-{
-    long_state *s = state;
-    if (s)
-        free(s->pressure);
-    free(s);
+    (void)b;
+    return cf_closed_alloc("long", o, state, err);
 }
 
 /* Zero of the profile in [a, b] where it changes sign (Illinois). */
@@ -122,7 +88,7 @@ static double profile_zero(const long_profile *lp, double a, double b, double fa
 static cf_status long_solve(void *state, const cf_bearing *b, const cf_film_input *in,
                             cf_film_result *res, cf_error *err)
 {
-    long_state *s = state;
+    cf_closed_state *s = state;
     const double R = b->radius, L = b->length, c = b->clearance, mu = b->viscosity;
     const double k = 6.0 * mu * R * R / (c * c);
     cf_line_of_centres loc;
@@ -222,27 +188,14 @@ static cf_status long_solve(void *state, const cf_bearing *b, const cf_film_inpu
     return CF_OK;
 }
 
-static cf_status long_fields(const void *state, const double **pressure,
-                             const double **fraction, size_t *n_alpha, size_t *n_z)
-{
-    const long_state *s = state;
-    if (!s->pressure)
-        return CF_ERR_INVALID;
-    *pressure = s->pressure;
-    if (fraction)
-        *fraction = NULL;
-    *n_alpha = s->options.n_alpha;
-    *n_z = s->options.n_z;
-    return CF_OK;
-}
 
 static const cf_film_type long_type = {
     .name = "long",
     .alloc = long_alloc,
     .solve = long_solve,
     .accept = NULL,
-    .fields = long_fields,
-    .free = long_free,
+    .fields = cf_closed_fields,
+    .free = cf_closed_free,
 };
 
 const cf_film_type *const cf_film_long = &long_type;

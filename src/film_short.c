@@ -22,51 +22,16 @@
 #include "crankfilm/film.h"
 
 #include <math.h>
-#include <stdlib.h>
 
 #include "crankfilm/mechanism.h"   /* CF_PI */
 #include "film_closed.h"
 
-typedef struct {
-    cf_film_options options;
-    double *pressure;            /* n_alpha x n_z when options.store_fields */
-} short_state;
 
 static cf_status short_alloc(const cf_bearing *b, const cf_film_options *o, void **state,
                              cf_error *err)
 {
-    if (o->cavitation != CF_CAVITATION_GUMBEL)
-        return cf_error_set(err, CF_ERR_INVALID,
-                            "the short-bearing model has Gümbel cavitation only, not %s",
-                            cf_cavitation_name(o->cavitation));
-    if (o->supply.enabled)
-        return cf_error_set(err, CF_ERR_INVALID,
-                            "the short-bearing model cannot represent an oil supply "
-                            "feature: use the fvm model");
-    if (o->store_fields && (o->n_alpha < 4 || o->n_z < 1))
-        return cf_error_set(err, CF_ERR_INVALID, "pressure field grid %zu x %zu: "
-                            "expected at least 4 x 1", o->n_alpha, o->n_z);
-    short_state *s = calloc(1, sizeof *s);
-    if (!s)
-        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the short-bearing film");
-    s->options = *o;
-    if (o->store_fields) {
-        s->pressure = calloc(o->n_alpha * o->n_z, sizeof *s->pressure);
-        if (!s->pressure) {
-            free(s);
-            return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the pressure field");
-        }
-    }
-    *state = s;
-    return CF_OK;
-}
-
-static void short_free(void *state)
-{
-    short_state *s = state;
-    if (s)
-        free(s->pressure);
-    free(s);
+    (void)b;
+    return cf_closed_alloc("short", o, state, err);
 }
 
 /* Mid-plane pressure over (3 mu L^2 / 4 c^2): (squeeze cos x - rotation sin x)/w^3. */
@@ -116,7 +81,7 @@ static double arc_maximum(const cf_line_of_centres *loc, double a, double b, dou
 static cf_status short_solve(void *state, const cf_bearing *b, const cf_film_input *in,
                              cf_film_result *res, cf_error *err)
 {
-    short_state *s = state;
+    cf_closed_state *s = state;
     const double R = b->radius, L = b->length, c = b->clearance, mu = b->viscosity;
     cf_line_of_centres loc;
     cf_line_of_centres_eval(b, in, &loc);
@@ -158,27 +123,14 @@ static cf_status short_solve(void *state, const cf_bearing *b, const cf_film_inp
     return CF_OK;
 }
 
-static cf_status short_fields(const void *state, const double **pressure,
-                              const double **fraction, size_t *n_alpha, size_t *n_z)
-{
-    const short_state *s = state;
-    if (!s->pressure)
-        return CF_ERR_INVALID;
-    *pressure = s->pressure;
-    if (fraction)
-        *fraction = NULL;
-    *n_alpha = s->options.n_alpha;
-    *n_z = s->options.n_z;
-    return CF_OK;
-}
 
 static const cf_film_type short_type = {
     .name = "short",
     .alloc = short_alloc,
     .solve = short_solve,
     .accept = NULL,
-    .fields = short_fields,
-    .free = short_free,
+    .fields = cf_closed_fields,
+    .free = cf_closed_free,
 };
 
 const cf_film_type *const cf_film_short = &short_type;
