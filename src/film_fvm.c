@@ -39,12 +39,28 @@
 enum { FVM_MIN_ALPHA = 8, FVM_MIN_Z = 2 };
 #define FVM_MAX_NODES 4000000.0
 
+/* The half hat of unit height and width x (radians): the integral over
+ * phi in [0, x] of (1 - phi / x) (cos phi, sin phi), i.e.
+ * ((1 - cos x) / x, (x - sin x) / x), the second by its series where the
+ * closed form cancels. */
+static void half_hat(double x, double *hc, double *hs)
+{
+    double sh = sin(0.5 * x);
+    *hc = 2.0 * sh * sh / x;
+    if (x < 0.1) {
+        double x2 = x * x;
+        *hs = x2 * (1.0 / 6 - x2 * (1.0 / 120 - x2 * (1.0 / 5040 - x2 / 362880.0)));
+    } else {
+        *hs = (x - sin(x)) / x;
+    }
+}
+
 static void fvm_free(void *state)
 {
     fvm_state *s = state;
     if (!s)
         return;
-    void *blocks[] = {s->cos_c, s->sin_c, s->cos_e, s->sin_e, s->cell_cos, s->cell_sin,
+    void *blocks[] = {s->cos_c, s->sin_c, s->cos_e, s->sin_e,
                       s->supply, s->h, s->h3, s->he, s->he3, s->hdot, s->beta, s->p,
                       s->theta, s->p_out, s->theta_out, s->q, s->lambda, s->qsum,
                       s->ring, s->ring_pos, s->mode_ab, s->mode_v, s->mode_w, s->work,
@@ -126,8 +142,6 @@ static cf_status fvm_alloc(const cf_bearing *b, const cf_film_options *o, void *
     FVM_ALLOC(s->sin_c, na);
     FVM_ALLOC(s->cos_e, na);
     FVM_ALLOC(s->sin_e, na);
-    FVM_ALLOC(s->cell_cos, na);
-    FVM_ALLOC(s->cell_sin, na);
     FVM_ALLOC(s->h, na);
     FVM_ALLOC(s->h3, na);
     FVM_ALLOC(s->he, na);
@@ -175,10 +189,10 @@ static cf_status fvm_alloc(const cf_bearing *b, const cf_film_options *o, void *
         s->sin_c[i] = sin(a);
         s->cos_e[i] = cos(ae);
         s->sin_e[i] = sin(ae);
-        /* exact integrals of cos, sin over the cell's alpha span */
-        s->cell_cos[i] = 2.0 * sin(0.5 * s->da) * s->cos_c[i];
-        s->cell_sin[i] = 2.0 * sin(0.5 * s->da) * s->sin_c[i];
     }
+    /* hat weights of the load integrals (loads) */
+    half_hat(s->da, &s->half_c, &s->half_s);
+    s->hat_c = 2.0 * s->half_c;
     if (o->supply.enabled) {
         /* Supply nodes: cells whose centre lies in the patch (Dirichlet). */
         int count = 0;
@@ -241,45 +255,107 @@ static void prepare(fvm_state *s, const cf_film_input *in)
     }
 }
 
+/* The integrals along one computational row of the positive part of the
+ * piecewise-linear interpolant of v between cell centres (periodic in
+ * alpha), exactly: out[0], out[1] = integral of v+ (cos, sin) dalpha and
+ * out[2] = integral of v+ dalpha / da.  The interpolant is a sum of half
+ * hats: node i with v_i > 0 carries, on each side, a half hat of height
+ * v_i reaching to the neighbour (width da) or, if the neighbour is
+ * negative, to the zero of the segment (width da v_i / (v_i - v_n)).  The
+ * result is C^1 in the nodal values (away from two adjacent zeros), where
+ * summing max(v_i, 0) cell by cell is only C^0: docs/film.md, "Loads". */
+static void row_positive_part(const fvm_state *s, const double *v, double out[3])
+{
+    const int na = s->na;
+    const double da = s->da;
+    double sx = 0.0, sy = 0.0, area = 0.0;
+    for (int i = 0; i < na; ++i) {
+        const double p = v[i];
+        if (!(p > 0.0))
+            continue;
+        const double pe = v[i == na - 1 ? 0 : i + 1], pw = v[i == 0 ? na - 1 : i - 1];
+        const double c = s->cos_c[i], sn = s->sin_c[i];
+        if (pe >= 0.0 && pw >= 0.0) {   /* the whole hat: the S parts cancel */
+            sx += p * s->hat_c * c;
+            sy += p * s->hat_c * sn;
+            area += p * da;
+            continue;
+        }
+        for (int side = -1; side <= 1; side += 2) {   /* west, east */
+            const double pn = side > 0 ? pe : pw;
+            double x = da, hc = s->half_c, hs = s->half_s;
+            if (pn < 0.0) {
+                x = da * (p / (p - pn));
+                half_hat(x, &hc, &hs);
+            }
+            sx += p * (c * hc - side * sn * hs);
+            sy += p * (sn * hc + side * c * hs);
+            area += 0.5 * p * x;
+        }
+    }
+    out[0] = sx;
+    out[1] = sy;
+    out[2] = area / da;
+}
+
 /* Loads of the solved field (MODEL.md §4), on the computational grid and
- * doubled for the half bearing.  Gümbel: negative pressures count as 0.
- *   F = -R dz sum p (integral of cos, sin over the cell)
- *   M = -mu omega R^3 da dz sum theta / h  +  (R / 2) dz sum p (h_e - h_w)
+ * doubled for the half bearing.  Gümbel drops negative pressures; so that
+ * the loads stay smooth in the state as its zero line crosses cells, the
+ * pressure integrated is, row by row, the positive part of the
+ * piecewise-linear interpolant along alpha between cell centres
+ * (row_positive_part; midpoint rule in z, the rows being exact in z to the
+ * same order).  Reynolds and JFO fields are >= 0 at every node, and the
+ * same integral is then the hat-weighted sum of the nodal values.
+ *   F = -R dz sum_rows integral p+ (cos, sin) dalpha
+ *   M = -mu omega R^3 da dz sum theta / h  +  (R / 2) dz integral p+ dh/dalpha
  * the second term being -(R/2) integral h dp/dalpha after integration by
- * parts (p is periodic and continuous), which needs no derivative of the
- * truncated field.  The Couette term carries theta for JFO and the full
- * film for Gümbel and Reynolds (the usual convention of design charts).
- * Side leakage: the pressure flow out through both end faces. */
+ * parts (p+ is periodic and continuous), which needs no derivative of the
+ * truncated field; dh/dalpha = e_x sin alpha - e_y cos alpha makes it
+ * (R/2) dz (e_x S_y - e_y S_x) with the force integrals S.  The Couette
+ * term carries theta for JFO and the full film for Gümbel and Reynolds
+ * (the usual convention of design charts).
+ * Side leakage: the pressure flow 2 cz h^3 p out through both end faces,
+ * the same reconstruction applied to the row of h^3 p. */
 static void loads(fvm_state *s, const cf_film_input *in, cf_film_result *res)
 {
     const int na = s->na, m = s->nzc;
     const double R = s->R, mu = s->mu;
-    double fx = 0, fy = 0, couette = 0, press = 0, leak = 0;
+    double fx = 0, fy = 0, couette = 0, leak = 0;
     double pmax = 0.0;
     int at = -1;
     for (int j = 0; j < m; ++j) {
+        const double *row = s->p + (size_t)na * j;
+        double integ[3];
+        row_positive_part(s, row, integ);
+        fx += integ[0];
+        fy += integ[1];
         for (int i = 0; i < na; ++i) {
-            int k = i + na * j;
-            double p = s->p[k] > 0.0 ? s->p[k] : 0.0;
-            double th = s->theta ? s->theta[k] : 1.0;
-            int iw = i == 0 ? na - 1 : i - 1;
-            fx += p * s->cell_cos[i];
-            fy += p * s->cell_sin[i];
-            couette += th / s->h[i];
-            press += p * (s->he[i] - s->he[iw]);
-            if (p > pmax) {
-                pmax = p;
-                at = k;
+            if (row[i] > pmax) {
+                pmax = row[i];
+                at = i + na * j;
             }
-            double ends = (j == 0) + (j == m - 1 && !s->half);
-            leak += ends * 2.0 * s->cz * s->h3[i] * p;
         }
+        int ends = (j == 0) + (j == m - 1 && !s->half);
+        if (ends) {
+            for (int i = 0; i < na; ++i)
+                s->work[i] = s->h3[i] * row[i];
+            row_positive_part(s, s->work, integ);
+            leak += ends * 2.0 * s->cz * integ[2];
+        }
+    }
+    if (s->theta) {
+        for (int k = 0; k < na * m; ++k)
+            couette += s->theta[k] / s->h[k % na];
+    } else {
+        for (int i = 0; i < na; ++i)
+            couette += 1.0 / s->h[i];
+        couette *= m;
     }
     double w = s->half ? 2.0 : 1.0;
     res->force[0] = -w * R * s->dz * fx;
     res->force[1] = -w * R * s->dz * fy;
     res->torque = w * (-mu * s->omega * R * R * R * s->da * s->dz * couette +
-                       0.5 * R * s->dz * press);
+                       0.5 * R * s->dz * (in->e[0] * fy - in->e[1] * fx));
     res->side_leakage = w * R / (12.0 * mu) * leak;
     double e = hypot(in->e[0], in->e[1]);
     res->h_min = s->c - e;

@@ -35,7 +35,8 @@ typedef struct {
     double da, dz;
     double *cos_c, *sin_c;      /* at cell centres [na] */
     double *cos_e, *sin_e;      /* at east faces alpha_i + da/2 [na] */
-    double *cell_cos, *cell_sin;/* exact integrals over a cell's alpha span [na] */
+    double half_c, half_s;      /* half hat of width da: its cos, sin moments */
+    double hat_c;               /* whole hat: 2 half_c */
     unsigned char *supply;      /* 1 on supply nodes [n]; NULL without supply */
     int has_supply;
 

@@ -1,7 +1,8 @@
 /*
  * The finite-volume film (cf_film_fvm) with Gümbel conditions against the
  * closed forms and against itself: short- and long-bearing limits, grid
- * convergence order, pure squeeze, reversal of the journal speed.
+ * convergence order, smoothness of the loads in the state, pure squeeze,
+ * reversal of the journal speed.
  * Issue 3, "Tests that could fail".
  */
 #include <math.h>
@@ -132,32 +133,117 @@ static void long_limit(void)
 }
 
 /* Observed order on 36x12, 72x24, 144x48 (refinement ratio 2):
- * log2((F1 - F2) / (F2 - F3)) of each force component and of p_max.  The
- * scheme is second order (film_fvm.c); measured 2.00, 1.98 (force).
- * Within 0.3 of 2 required: a first-order error anywhere (a boundary
- * flux, a load quadrature) would show as 1.  The state is pure rotation
- * with e along +x, where the linear solution changes sign on alpha = 0
- * and pi, both cell faces: Gümbel's truncation then adds no error that
- * depends on where the zero falls inside a cell (elsewhere it adds an
- * O(h^2) error of erratic sign, which spoils an observed order while
- * keeping the accuracy: docs/film.md). */
+ * log2((F1 - F2) / (F2 - F3)) of each force component and of the torque.
+ * The scheme is second order (film_fvm.c); within 0.3 of 2 required: a
+ * first-order error anywhere (a boundary flux, a load quadrature) would
+ * show as 1.  Two states: pure rotation with e along +x, where the linear
+ * solution changes sign on alpha = 0 and pi, both cell faces (measured
+ * 1.94, 1.98, 1.98), and a generic one, e at 1.1 rad with squeeze, whose
+ * zero lines cut through cells (measured 2.04, 1.96, 2.01).  The loads
+ * integrate the positive part of the piecewise-linear interpolant
+ * (film_fvm.c, loads), whose error where the zero line cuts a cell is
+ * O(h^3); with the old cell-by-cell truncation, max(p_ij, 0) times the
+ * cell, it was an O(h^2) error of erratic sign and the generic state gave
+ * observed orders 3.0, 1.1, 2.5. */
 static void grid_order(void)
 {
-    cf_film_input in = {{0.6 * C, 0}, {0, 0}, 100.0, 0};
-    cf_film_result r[3];
-    for (int g = 0; g < 3; ++g)
-        cf_film_free(solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R, 36u << g, 12u << g, &in,
-                           &r[g]));
-    for (int c = 0; c < 2; ++c) {
-        double order = log2((r[0].force[c] - r[1].force[c]) / (r[1].force[c] - r[2].force[c]));
-        printf("grid order of F[%d]: %.3f (F = %.9g, %.9g, %.9g)\n", c, order, r[0].force[c],
-               r[1].force[c], r[2].force[c]);
-        CHECK_NEAR(order, 2.0, 0.3);
+    const cf_film_input states[2] = {
+        {{0.6 * C, 0}, {0, 0}, 100.0, 0},
+        {{0.5 * C * cos(1.1), 0.5 * C * sin(1.1)}, {0.02, -0.03}, 100.0, 0},
+    };
+    for (int st = 0; st < 2; ++st) {
+        cf_film_result r[3];
+        for (int g = 0; g < 3; ++g)
+            cf_film_free(solve(cf_film_fvm, CF_CAVITATION_GUMBEL, 2 * R, 36u << g, 12u << g,
+                               &states[st], &r[g]));
+        for (int c = 0; c < 3; ++c) {
+            double v[3];
+            for (int g = 0; g < 3; ++g)
+                v[g] = c < 2 ? r[g].force[c] : r[g].torque;
+            double order = log2((v[0] - v[1]) / (v[1] - v[2]));
+            printf("state %d: grid order of %s: %.3f (%.9g, %.9g, %.9g)\n", st,
+                   c == 0 ? "F_x" : c == 1 ? "F_y" : "M", order, v[0], v[1], v[2]);
+            CHECK_NEAR(order, 2.0, 0.3);
+        }
     }
-    /* the torque converges as fast */
-    double order = log2((r[0].torque - r[1].torque) / (r[1].torque - r[2].torque));
-    printf("grid order of M: %.3f\n", order);
-    CHECK_NEAR(order, 2.0, 0.3);
+}
+
+/* Smoothness of the Gümbel loads in the state.  Along a smooth path of
+ * states that turns the line of centres through 1 rad and raises eps from
+ * 0.5 to 0.65 (with squeeze), the zero lines of the linear solution sweep
+ * about 11 cells of every row.  The second difference
+ * D_d(s) = (F(s+d) - 2F(s) + F(s-d)) / d^2 estimates F''(s) at any small d
+ * if F is smooth; at a kink of F (a jump J of dF/ds) it is about J / d.
+ * Measured: E = max_s |D_ds - D_8ds| / max_s |D_8ds|, which is the
+ * relative variation of F'' within 8 ds for a smooth force and about
+ * 7 J / (ds max|F''|) for a kinked one.  Required: E below 0.05 for the
+ * loads of the reconstruction (measured 0.007 .. 0.013: F is C^1, and F''
+ * jumps by a fraction O(dalpha) when the zero line crosses a cell centre),
+ * and above 1 for the cell-by-cell truncation max(p_ij, 0) times the cell,
+ * recomputed from the same fields (measured 3.5), so the measure does see
+ * kinks.  A stiff integrator (BDF) takes many more steps on the kinked
+ * force: docs/film.md. */
+/* E of smooth_loads for the samples v[0], v[stride], ... (n of them). */
+static double kink_measure(const double *v, int stride, int n, double ds)
+{
+    double dmax = 0, diff = 0;
+    for (int k = 8; k + 8 < n; ++k) {
+#define V(q) v[(size_t)(k + (q)) * (size_t)stride]
+        double d1 = (V(1) - 2 * V(0) + V(-1)) / (ds * ds);
+        double d8 = (V(8) - 2 * V(0) + V(-8)) / (64 * ds * ds);
+#undef V
+        dmax = fmax(dmax, fabs(d8));
+        diff = fmax(diff, fabs(d1 - d8));
+    }
+    return diff / dmax;
+}
+
+static void smooth_loads(void)
+{
+    enum { N = 1601 };
+    const double length = 2 * R, ds = 0.25 / (N - 1);
+    cf_bearing b = {R, length, C, MU};
+    cf_film_options o;
+    cf_film_options_default(&o);
+    cf_film *f = NULL;
+    cf_error err;
+    CHECK(cf_film_create(cf_film_fvm, &b, &o, &f, &err) == CF_OK);
+    static double F[N][3], G[N][2];   /* the loads; the cell-by-cell force */
+    for (int k = 0; k < N; ++k) {
+        double s = k * ds, eps = 0.5 + 0.6 * s, psi = 0.2 + 4.0 * s;
+        double deps = 0.6 * 50, dpsi = 4.0 * 50;   /* ds/dt = 50 /s */
+        cf_film_input in = {{eps * C * cos(psi), eps * C * sin(psi)},
+                            {C * (deps * cos(psi) - eps * sin(psi) * dpsi),
+                             C * (deps * sin(psi) + eps * cos(psi) * dpsi)},
+                            300.0, 0};
+        cf_film_result r;
+        CHECK(cf_film_solve(f, &in, &r, &err) == CF_OK);
+        F[k][0] = r.force[0];
+        F[k][1] = r.force[1];
+        F[k][2] = r.torque;
+        const double *p;
+        size_t na, nz;
+        cf_film_fields(f, &p, NULL, &na, &nz);
+        double da = 2 * 3.14159265358979323846 / na, dz = length / nz, gx = 0, gy = 0;
+        for (size_t j = 0; j < nz; ++j)
+            for (size_t i = 0; i < na; ++i) {
+                double a = (i + 0.5) * da;
+                gx += p[i + na * j] * cos(a);
+                gy += p[i + na * j] * sin(a);
+            }
+        G[k][0] = -R * dz * 2 * sin(0.5 * da) * gx;
+        G[k][1] = -R * dz * 2 * sin(0.5 * da) * gy;
+    }
+    cf_film_free(f);
+    const char *names[3] = {"F_x", "F_y", "M"};
+    for (int c = 0; c < 3; ++c) {
+        double e = kink_measure(&F[0][c], 3, N, ds);
+        printf("smoothness of %s along the path: E = %.3g\n", names[c], e);
+        CHECK(e < 0.05);
+    }
+    double e_old = fmax(kink_measure(&G[0][0], 2, N, ds), kink_measure(&G[0][1], 2, N, ds));
+    printf("smoothness of the cell-by-cell truncated force: E = %.3g\n", e_old);
+    CHECK(e_old > 1.0);
 }
 
 /* Pure squeeze: omega_j = 0 exactly, the pin moving along its line of
@@ -250,6 +336,7 @@ int main(void)
     short_limit();
     long_limit();
     grid_order();
+    smooth_loads();
     pure_squeeze();
     reversal();
     return check_finish("test_film_fvm_limits");
