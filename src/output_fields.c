@@ -552,37 +552,29 @@ done:
     return ok ? 0 : -1;
 }
 
-static char *join(const char *directory, const char *name, const char *suffix)
-{
-    size_t n = strlen(directory) + strlen(name) + strlen(suffix) + 2;
-    char *s = malloc(n);
-    if (s)
-        snprintf(s, n, "%s/%s%s", directory, name, suffix);
-    return s;
-}
-
+/* The file is built in memory (HDF5's core driver, no backing store) and
+ * written out through a cf_atomic_file: every write is then ours and
+ * checked, a full disk is an error naming the file, and HDF5 is never left
+ * holding a file it cannot flush (it would complain at exit). */
 cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *r, const cf_field_file_info *info,
                                        const char *directory, const char *name, cf_error *err)
 {
-    char *path = join(directory, name, ""), *partial = join(directory, name, ".partial");
-    h5_context h = {partial, err, CF_OK};
-    hid_t file = -1;
+    char what[64];
+    h5_context h = {what, err, CF_OK};
+    hid_t fapl = -1, file = -1;
+    void *image = NULL;
+    ssize_t size = -1;
     int ok;
-    if (!path || !partial) {
-        free(path);
-        free(partial);
-        return no_memory(err);
-    }
+
+    snprintf(what, sizeof what, "%s (in memory)", name);
     /* The library does not print: HDF5's error stack printing is off
-     * while we write, and restored after. */
+     * while we build the file, and restored after. */
     H5E_BEGIN_TRY
     {
-        errno = 0;
-        file = H5Fcreate(partial, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-        ok = file >= 0;
+        ok = (fapl = H5Pcreate(H5P_FILE_ACCESS)) >= 0 && H5Pset_fapl_core(fapl, 1 << 20, 0) >= 0 &&
+             (file = H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl)) >= 0;
         if (!ok)
-            h.status = cf_error_set(err, CF_ERR_IO, "cannot create %s (HDF5)%s%s", partial, errno ? ": " : "",
-                                    errno ? strerror(errno) : "");
+            h5_fail(&h, "create a file in memory");
         ok = ok &&
              h5_string_attribute(&h, file, "description",
                                  "crankfilm pressure fields of the rod-slider pin's oil film, last revolution") ==
@@ -598,25 +590,36 @@ cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *r, const cf_fiel
                                  "radius, length, clearance: m; viscosity: Pa s; each dataset has its own") == 0;
         ok = ok && write_grid(&h, file, r) == 0 && write_snapshots(&h, file, r) == 0 &&
              write_midplane(&h, file, r) == 0;
-        /* H5Fclose flushes: a full disk shows here. */
-        if (file >= 0 && H5Fclose(file) < 0 && ok) {
-            h5_fail(&h, "close (flush) the file");
-            ok = 0;
-        }
+        if (ok && (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0 || (size = H5Fget_file_image(file, NULL, 0)) <= 0))
+            ok = h5_fail(&h, "finish the file image") == 0;
+        if (ok && !(image = malloc((size_t)size)))
+            h.status = no_memory(err), ok = 0;
+        if (ok && H5Fget_file_image(file, image, (size_t)size) != size)
+            ok = h5_fail(&h, "copy the file image") == 0;
+        if (file >= 0 && H5Fclose(file) < 0 && ok)
+            ok = h5_fail(&h, "close the file") == 0;
+        if (fapl >= 0)
+            H5Pclose(fapl);
     }
     H5E_END_TRY;
-    if (ok && rename(partial, path) != 0) {
-        ok = 0;
-        h.status = cf_error_set(err, CF_ERR_IO, "cannot rename %s to %s: %s", partial, path, strerror(errno));
-    }
     if (!ok) {
-        remove(partial);
-        if (h.status == CF_OK)
-            h.status = cf_error_set(err, CF_ERR_IO, "writing %s failed (HDF5)", partial);
+        free(image);
+        return h.status != CF_OK ? h.status : cf_error_set(err, CF_ERR_IO, "building %s failed (HDF5)", name);
     }
-    free(path);
-    free(partial);
-    return ok ? CF_OK : h.status;
+
+    cf_atomic_file *f;
+    cf_status st = cf_atomic_open(directory, name, &f, err);
+    if (st == CF_OK) {
+        if (fwrite(image, 1, (size_t)size, cf_atomic_stream(f)) != (size_t)size) {
+            st = cf_error_set(err, CF_ERR_IO, "writing %s failed: %s", cf_atomic_partial_path(f),
+                              strerror(errno ? errno : EIO));
+            cf_atomic_discard(f);
+        } else {
+            st = cf_atomic_commit(f, err);
+        }
+    }
+    free(image);
+    return st;
 }
 
 /* ------------------------------------------------------------------ CSV */

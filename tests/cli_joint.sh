@@ -166,6 +166,21 @@ check "fields = no: exits 0 (got $rc)" test "$rc" -eq 0
 check "fields = no: no fields.h5" test ! -e "$tmp/nofields/fields.h5"
 check "fields = no: the time series is the same" cmp -s "$tmp/out-a/timeseries.csv" "$tmp/nofields/timeseries.csv"
 
+# A full disk for fields.h5: the run says so, names the file, and leaves no
+# fields.h5 that pretends to be complete.
+if [ -e /dev/full ]; then
+  mkdir -p "$tmp/full"
+  ln -s /dev/full "$tmp/full/fields.h5.partial"
+  "$bin" run "$tmp/a.ini" -o "$tmp/full" -q 2>"$tmp/full.err"; rc=$?
+  check "full disk: exit code 1 (got $rc)" test "$rc" -eq 1
+  check "full disk: the message names fields.h5" grep -q "fields.h5.partial" "$tmp/full.err"
+  check "full disk: the message says why" grep -qi "no space" "$tmp/full.err"
+  check "full disk: no fields.h5" test ! -e "$tmp/full/fields.h5"
+  check "full disk: nothing from HDF5 on stderr" bash -c "! grep -q HDF5 '$tmp/full.err'"
+  check "full disk: summary cf_status CF_ERR_IO" test "$(jq -r .cf_status "$tmp/full/summary.json")" = CF_ERR_IO
+  check "full disk: the time series is complete" test "$(($(wc -l <"$tmp/full/timeseries.csv") - 1))" -eq "$expected_rows"
+fi
+
 # ---------------------------------------------------------- interruption
 # Ctrl-C in the ideal run (a run too long to finish), then in the joint run
 # (long enough that the ideal run, some fifty times faster, is over).
