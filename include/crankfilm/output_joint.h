@@ -8,8 +8,7 @@
  * Like output.h, this module knows nothing of the physics beyond the
  * structs it reads (cf_joint_sample, cf_switch_event, cf_ideal_sample):
  * simulation -> sample stream -> writers.  Every write is checked; every
- * file appears under its name only when complete (cf_atomic_file, or for
- * HDF5 a NAME.partial renamed on success).
+ * file appears under its name only when complete (cf_atomic_file).
  */
 #ifndef CRANKFILM_OUTPUT_JOINT_H
 #define CRANKFILM_OUTPUT_JOINT_H
@@ -209,8 +208,8 @@ typedef struct {
 
 /* DIR/NAME in HDF5 (docs/output.md, "fields.h5"): /grid, /snapshots,
  * /midplane, every dataset with "units" and "description" attributes.
- * Written as DIR/NAME.partial and renamed when complete; HDF5's own error
- * printing is off for the duration. */
+ * The file is built in memory, then written as DIR/NAME.partial and
+ * renamed when complete; HDF5's own error printing is off meanwhile. */
 cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *recorder,
                                        const cf_field_file_info *info,
                                        const char *directory, const char *name,
