@@ -63,7 +63,8 @@ static void fvm_free(void *state)
     void *blocks[] = {s->cos_c, s->sin_c, s->cos_e, s->sin_e,
                       s->supply, s->h, s->h3, s->he, s->he3, s->hdot, s->beta, s->p,
                       s->theta, s->p_out, s->theta_out, s->q, s->lambda, s->qsum,
-                      s->ring, s->ring_pos, s->mode_ab, s->mode_v, s->mode_w, s->work,
+                      s->ring, s->ring_pos, s->modes, s->mode_d, s->mode_e,
+                      s->mode_z, s->mode_g, s->mode_rhs, s->mode_v, s->mode_w, s->work,
                       s->idx, s->order, s->ab, s->rhs, s->fixv, s->ipiv, s->kind,
                       s->fact_kind, s->reyn_set, s->set, s->set_acc, s->theta_acc};
     for (size_t k = 0; k < sizeof blocks / sizeof blocks[0]; ++k)
@@ -155,7 +156,12 @@ static cf_status fvm_alloc(const cf_bearing *b, const cf_film_options *o, void *
     FVM_ALLOC(s->qsum, m);
     FVM_ALLOC(s->ring, na);
     FVM_ALLOC(s->ring_pos, na);
-    FVM_ALLOC(s->mode_ab, 3 * na * m);
+    FVM_ALLOC(s->modes, m);
+    FVM_ALLOC(s->mode_d, na * m);
+    FVM_ALLOC(s->mode_e, na * m);
+    FVM_ALLOC(s->mode_z, na * m);
+    FVM_ALLOC(s->mode_g, m);
+    FVM_ALLOC(s->mode_rhs, 2 * na * m);
     FVM_ALLOC(s->mode_v, na * m);
     FVM_ALLOC(s->mode_w, m * m);
     FVM_ALLOC(s->work, nw);

@@ -60,11 +60,16 @@ typedef struct {
     double *qsum;          /* sum_j q_jk [nzc] */
     int *ring;             /* ring (interleaved) ordering: position -> i [na] */
     int *ring_pos;         /* i -> position [na] */
-    double *mode_ab;       /* band factors, 3 x na per mode [nzc] */
+    int *modes;            /* the modes beta excites (s_k != 0) [nzc] */
+    int n_modes;
+    double *mode_d, *mode_e;    /* L D L^T factors of the stacked B_k [na n_modes] */
+    double *mode_z;        /* B_k^{-1} u per mode [na n_modes] */
+    double *mode_g;        /* sqrt(corner) / (1 + u^T z) per mode [nzc] */
+    double *mode_rhs;      /* two right-hand sides [2 na nzc] */
     double *mode_v;        /* modal solutions [na x nzc] */
     double *mode_w;        /* s_k q_jk [nzc x nzc] */
     double *work;          /* [max(na, nzc)] */
-    double sep_e[2];       /* eccentricity of the factors in mode_ab */
+    double sep_e[2];       /* eccentricity of the factors in mode_d, _e */
     int sep_valid;
 
     /* ---- band solvers (film_fvm_cav.c) */

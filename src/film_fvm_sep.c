@@ -18,14 +18,26 @@
  *     p_ij = sum_k Q_jk s_k v_ik,   s_k = sum_j Q_jk,
  *     (cx T + lambda_k cz H) v_k = beta,
  *
- * one periodic tridiagonal SPD system per axial mode, solved by LAPACK band
- * Cholesky (dpbtrf/dpbtrs) after the interleaved ring ordering
- * 0, 1, na-1, 2, na-2, ... that turns the periodic tridiagonal matrix into
- * a band of half-width 2.  This is exact linear algebra on the same
- * discretization as the band solver (film_fvm_cav.c), not an approximation;
- * it costs O(na nzc) for the modal solves plus one na x nzc x nzc product
- * (BLAS dgemm).  Modes with s_k = 0 (antisymmetric in z) are skipped.
- * The factors are kept for the last eccentricity.
+ * one periodic tridiagonal SPD system per axial mode.  Its corner (the
+ * face between cells na-1 and 0) is split off as a rank-one term,
+ *
+ *     cx T + lambda_k cz H = B_k + u u^T,   u = sqrt(cx h_c^3) (e_0 - e_{na-1}),
+ *
+ * h_c the film at that face, B_k the (non-periodic) tridiagonal matrix, SPD because lambda_k > 0 (the
+ * ends z = +-L/2 hold p = 0), and the Sherman–Morrison formula gives
+ *
+ *     v_k = y - z (u^T y) / (1 + u^T z),   B_k y = beta,  B_k z = u.
+ *
+ * All the excited modes' B_k are stacked into one tridiagonal matrix (zero
+ * couplings between the blocks) and factored by one LAPACK dpttrf (L D L^T),
+ * and solved by one dpttrs for the two right-hand sides beta and u: no
+ * per-column BLAS calls, which dominated the banded Cholesky (dpbtrf) of
+ * the ring-ordered matrix this replaces.  This is exact linear algebra on
+ * the same discretization as the band solver (film_fvm_cav.c), not an
+ * approximation; it costs O(na nzc) for the modal solves plus one
+ * na x nzc x nzc product (BLAS dgemm).  Modes with s_k = 0 (antisymmetric
+ * in z) are left out.  The factors, and z, are kept for the last
+ * eccentricity: a new velocity at the same e is one dpttrs.
  */
 #include <math.h>
 #include <string.h>
@@ -47,13 +59,15 @@ int cf_fvm_sep_init(fvm_state *s)
     int info = (int)LAPACKE_dstev(LAPACK_COL_MAJOR, 'V', m, d, off, s->q, m);
     if (info != 0)
         return info;
-    /* The ring ordering of the periodic alpha direction. */
+    /* The ring ordering of the periodic alpha direction (band solvers). */
     s->ring[0] = 0;
     for (int k = 1; k < na; ++k)
         s->ring[k] = (k % 2) ? (k + 1) / 2 : na - k / 2;
     for (int k = 0; k < na; ++k)
         s->ring_pos[s->ring[k]] = k;
-    /* Modal weights, in the column-major layout the product wants. */
+    /* Modal weights, in the column-major layout the product wants, and the
+     * modes the z-independent right-hand side excites. */
+    s->n_modes = 0;
     for (int k = 0; k < m; ++k) {
         double sum = 0.0;
         for (int j = 0; j < m; ++j)
@@ -61,54 +75,75 @@ int cf_fvm_sep_init(fvm_state *s)
         s->qsum[k] = sum;
         for (int j = 0; j < m; ++j)
             s->mode_w[k + m * j] = sum * s->q[j + m * k];
+        if (fabs(sum) >= 1e-12)
+            s->modes[s->n_modes++] = k;
     }
+    memset(s->mode_v, 0, (size_t)na * m * sizeof *s->mode_v);
     s->sep_valid = 0;
     return 0;
 }
 
-/* Band of mode k in the ring ordering, lower storage, ldab = 3. */
-static void mode_matrix(const fvm_state *s, double lambda, double *ab)
+/* The stacked tridiagonal B_k of the excited modes (diagonal d, sub-diagonal
+ * off, zero between blocks), factored; u^T z per mode into mode_g, z into
+ * mode_z.  rhs: [na n_modes x 2], beta and u per block on input. */
+static int factor_modes(fvm_state *s, double *rhs)
 {
-    const int na = s->na;
-    memset(ab, 0, 3 * (size_t)na * sizeof *ab);
-    for (int i = 0; i < na; ++i) {
-        int iw = i == 0 ? na - 1 : i - 1, ie = i == na - 1 ? 0 : i + 1;
-        int r = s->ring_pos[i];
-        ab[3 * r] = s->cx * (s->he3[i] + s->he3[iw]) + lambda * s->cz * s->h3[i];
-        /* the east coupling, stored in the column of the earlier position */
-        int re = s->ring_pos[ie];
-        int lo = r < re ? r : re, hi = r < re ? re : r;
-        ab[(hi - lo) + 3 * lo] = -s->cx * s->he3[i];
+    const int na = s->na, nm = s->n_modes, nt = na * nm;
+    double *d = s->mode_d, *off = s->mode_e;
+    const double corner = s->cx * s->he3[na - 1], su = sqrt(corner);
+    for (int b = 0; b < nm; ++b) {
+        const double lc = s->lambda[s->modes[b]] * s->cz;
+        double *db = d + (size_t)na * b, *ob = off + (size_t)na * b;
+        for (int i = 0; i < na; ++i) {
+            int iw = i == 0 ? na - 1 : i - 1;
+            db[i] = s->cx * (s->he3[i] + s->he3[iw]) + lc * s->h3[i];
+            ob[i] = -s->cx * s->he3[i];   /* i to i+1; the last is the block gap */
+        }
+        db[0] -= corner;
+        db[na - 1] -= corner;
+        ob[na - 1] = 0.0;
+        double *u = rhs + nt + (size_t)na * b;
+        memset(u, 0, (size_t)na * sizeof *u);
+        u[0] = su;
+        u[na - 1] = -su;
     }
+    int info = (int)LAPACKE_dpttrf_work(nt, d, off);
+    if (info != 0)
+        return info;
+    info = (int)LAPACKE_dpttrs_work(LAPACK_COL_MAJOR, nt, 2, d, off, rhs, nt);
+    if (info != 0)
+        return info;
+    for (int b = 0; b < nm; ++b) {
+        const double *z = rhs + nt + (size_t)na * b;
+        memcpy(s->mode_z + (size_t)na * b, z, (size_t)na * sizeof *z);
+        s->mode_g[b] = su / (1.0 + su * (z[0] - z[na - 1]));
+    }
+    return 0;
 }
 
 int cf_fvm_sep_solve(fvm_state *s, const double e[2])
 {
-    const int na = s->na, m = s->nzc;
+    const int na = s->na, m = s->nzc, nm = s->n_modes, nt = na * nm;
     int refactor = !(s->sep_valid && s->sep_e[0] == e[0] && s->sep_e[1] == e[1]);
     s->sep_valid = 0;
-    for (int k = 0; k < m; ++k) {
-        double *v = s->mode_v + (size_t)na * k;
-        /* An axial mode the constant right-hand side does not excite. */
-        if (fabs(s->qsum[k]) < 1e-12) {
-            memset(v, 0, (size_t)na * sizeof *v);
-            continue;
-        }
-        double *ab = s->mode_ab + 3 * (size_t)na * k;
-        if (refactor) {
-            mode_matrix(s, s->lambda[k], ab);
-            int info = (int)LAPACKE_dpbtrf_work(LAPACK_COL_MAJOR, 'L', na, 2, ab, 3);
-            if (info != 0)
-                return info;
-        }
-        for (int r = 0; r < na; ++r)
-            s->work[r] = s->beta[s->ring[r]];
-        int info = (int)LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'L', na, 2, 1, ab, 3,
-                                            s->work, na);
-        if (info != 0)
-            return info;
+    double *rhs = s->mode_rhs;
+    for (int b = 0; b < nm; ++b)
+        memcpy(rhs + (size_t)na * b, s->beta, (size_t)na * sizeof *rhs);
+    int info;
+    if (refactor)
+        info = factor_modes(s, rhs);
+    else
+        info = (int)LAPACKE_dpttrs_work(LAPACK_COL_MAJOR, nt, 1, s->mode_d, s->mode_e, rhs,
+                                        nt);
+    if (info != 0)
+        return info;
+    /* Sherman–Morrison: the periodic corner back in. */
+    for (int b = 0; b < nm; ++b) {
+        const double *y = rhs + (size_t)na * b, *z = s->mode_z + (size_t)na * b;
+        const double t = s->mode_g[b] * (y[0] - y[na - 1]);
+        double *v = s->mode_v + (size_t)na * s->modes[b];
         for (int i = 0; i < na; ++i)
-            v[i] = s->work[s->ring_pos[i]];
+            v[i] = y[i] - t * z[i];
     }
     s->sep_valid = 1;
     s->sep_e[0] = e[0];

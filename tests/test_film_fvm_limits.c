@@ -8,7 +8,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
+#include "../src/film_fvm.h"
 #include "check.h"
 #include "crankfilm/film.h"
 
@@ -246,6 +248,57 @@ static void smooth_loads(void)
     CHECK(e_old > 1.0);
 }
 
+/* The separable solver (film_fvm_sep.c: axial modes, each a periodic
+ * tridiagonal system solved by LAPACK dpttrf/dpttrs plus the rank-one
+ * corner by Sherman–Morrison) against the band Cholesky of the whole
+ * system (film_fvm_cav.c) on the same right-hand side: the same discrete
+ * solution, to round-off (1e-10 of max |p| required), with the half grid
+ * (even n_z) and the whole grid (odd n_z: the antisymmetric modes are
+ * left out), up to eps = 0.95, and again after the factors were reused
+ * (same e, new velocities). */
+static void separable_vs_band(void)
+{
+    const size_t grids[3][2] = {{36, 12}, {72, 24}, {40, 9}};
+    const double eps_list[3] = {0.3, 0.8, 0.95};
+    for (int g = 0; g < 3; ++g) {
+        cf_bearing b = {R, 2 * R, C, MU};
+        cf_film_options o;
+        cf_film_options_default(&o);
+        o.n_alpha = grids[g][0];
+        o.n_z = grids[g][1];
+        void *state = NULL;
+        cf_error err;
+        CHECK(cf_film_fvm->alloc(&b, &o, &state, &err) == CF_OK);
+        fvm_state *s = state;
+        double *p_sep = calloc((size_t)s->n, sizeof *p_sep);
+        double worst = 0;
+        for (int k = 0; k < 3; ++k) {
+            for (int rep = 0; rep < 2; ++rep) {
+                double a = 0.7 + k;
+                cf_film_input in = {{eps_list[k] * C * cos(a), eps_list[k] * C * sin(a)},
+                                    {0.01 * (rep + 1), -0.02}, 100.0 - 40.0 * rep, 0};
+                cf_film_result r;
+                CHECK(cf_film_fvm->solve(state, &b, &in, &r, &err) == CF_OK);
+                memcpy(p_sep, s->p, (size_t)s->n * sizeof *p_sep);
+                memset(s->kind, FVM_FREE, (size_t)s->n);
+                memset(s->fixv, 0, (size_t)s->n * sizeof *s->fixv);
+                CHECK(cf_fvm_band_spd(s, s->kind, s->fixv, in.e) == 0);
+                double d = 0, pm = 0;
+                for (int n = 0; n < s->n; ++n) {
+                    d = fmax(d, fabs(p_sep[n] - s->p[n]));
+                    pm = fmax(pm, fabs(s->p[n]));
+                }
+                worst = fmax(worst, d / pm);
+            }
+        }
+        printf("separable vs band solver, %zu x %zu: max difference %.3g of max |p|\n",
+               grids[g][0], grids[g][1], worst);
+        CHECK(worst < 1e-10);
+        free(p_sep);
+        cf_film_fvm->free(state);
+    }
+}
+
 /* Pure squeeze: omega_j = 0 exactly, the pin moving along its line of
  * centres (at 30 degrees).  The force opposes the motion (antiparallel to
  * e_dot to round-off: the problem is symmetric about the line of centres,
@@ -337,6 +390,7 @@ int main(void)
     long_limit();
     grid_order();
     smooth_loads();
+    separable_vs_band();
     pure_squeeze();
     reversal();
     return check_finish("test_film_fvm_limits");
