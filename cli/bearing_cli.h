@@ -74,6 +74,6 @@ int cli_require_keys(const char *command, const cli_option *options, size_t nopt
                      size_t nkeys);
 
 /* Writes the film's pressure field to `path` (atomically). 0 or -1. */
-int cli_write_fields(const char *command, const cf_film *film, const char *path);
+int cli_write_fields(const char *command, cf_film *film, const char *path);
 
 #endif

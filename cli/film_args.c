@@ -236,7 +236,7 @@ int cli_require_keys(const char *command, const cli_option *options, size_t nopt
     return 0;
 }
 
-int cli_write_fields(const char *command, const cf_film *film, const char *path)
+int cli_write_fields(const char *command, cf_film *film, const char *path)
 {
     const char *slash = strrchr(path, '/');
     char *dir = NULL;

@@ -310,14 +310,14 @@ cf_status cf_bearing_table_write_point(FILE *out, const cf_bearing_point *pt, cf
     return fputc('\n', out) == EOF ? write_failed(err) : CF_OK;
 }
 
-cf_status cf_bearing_fields_write(const cf_film *film, FILE *out, cf_error *err)
+cf_status cf_bearing_fields_write(cf_film *film, FILE *out, cf_error *err)
 {
     const double *p = NULL, *fraction = NULL;
     size_t na = 0, nz = 0;
     if (cf_film_fields(film, &p, &fraction, &na, &nz) != CF_OK || !p || na == 0 || nz == 0)
         return cf_error_set(err, CF_ERR_INVALID,
                             "the %s film keeps no pressure field (a closed-form film "
-                            "tabulates it only when created with store_fields = 1)",
+                            "keeps it only when created with store_fields = 1)",
                             cf_film_name(film));
     const double L = cf_film_bearing(film)->length;
     if (fprintf(out, "alpha_deg [deg],z_mm [mm],p [Pa]%s\n", fraction ? ",fraction [1]" : "") < 0)

@@ -14,6 +14,7 @@ struct cf_film {
     cf_film_options options;
     void *state;
     long solves;
+    int fields_fresh;     /* the fields are those of the last solve */
 };
 
 cf_status cf_bearing_check(const cf_bearing *b, cf_error *err)
@@ -151,6 +152,7 @@ cf_status cf_film_solve(cf_film *film, const cf_film_input *in, cf_film_result *
     if (status != CF_OK)
         return status;
     ++film->solves;
+    film->fields_fresh = film->type->tabulate == NULL;
     if (!(isfinite(result->force[0]) && isfinite(result->force[1]) &&
           isfinite(result->torque)))
         return cf_error_set(err, CF_ERR_NONFINITE,
@@ -164,10 +166,16 @@ cf_status cf_film_accept(cf_film *film)
     return film->type->accept ? film->type->accept(film->state) : CF_OK;
 }
 
-cf_status cf_film_fields(const cf_film *film, const double **pressure,
+cf_status cf_film_fields(cf_film *film, const double **pressure,
                          const double **fraction, size_t *n_alpha, size_t *n_z)
 {
     if (!film->type->fields)
         return CF_ERR_INVALID;
+    if (!film->fields_fresh && film->type->tabulate && film->solves > 0) {
+        cf_status status = film->type->tabulate(film->state);
+        if (status != CF_OK)
+            return status;
+        film->fields_fresh = 1;
+    }
     return film->type->fields(film->state, pressure, fraction, n_alpha, n_z);
 }

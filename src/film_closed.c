@@ -145,8 +145,8 @@ void cf_closed_finish(const cf_bearing *b, const cf_film_input *in,
     res->iterations = 0;
 }
 
-cf_status cf_closed_alloc(const char *model, const cf_film_options *o, void **state,
-                          cf_error *err)
+cf_status cf_closed_alloc(const char *model, const cf_bearing *bearing,
+                          const cf_film_options *o, void **state, cf_error *err)
 {
     if (o->cavitation != CF_CAVITATION_GUMBEL)
         return cf_error_set(err, CF_ERR_INVALID,
@@ -163,6 +163,7 @@ cf_status cf_closed_alloc(const char *model, const cf_film_options *o, void **st
     if (!s)
         return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the %s-bearing film", model);
     s->options = *o;
+    s->bearing = *bearing;
     if (o->store_fields) {
         s->pressure = calloc(o->n_alpha * o->n_z, sizeof *s->pressure);
         if (!s->pressure) {

@@ -46,13 +46,18 @@ void cf_closed_finish(const cf_bearing *bearing, const cf_film_input *input,
  * for, the pressure field tabulated on the n_alpha x n_z grid. */
 typedef struct {
     cf_film_options options;
+    cf_bearing bearing;
     double *pressure;
+    /* The last solve, for the tabulation on demand: its line-of-centres
+     * state, and for the long bearing its profile's constants. */
+    cf_line_of_centres last;
+    double profile_constant, profile_offset;
 } cf_closed_state;
 
 /* Checks that the model (named for messages) can do what the options ask
  * (Gümbel only, no supply, a sensible field grid) and allocates its state. */
-cf_status cf_closed_alloc(const char *model, const cf_film_options *options, void **state,
-                          cf_error *err);
+cf_status cf_closed_alloc(const char *model, const cf_bearing *bearing,
+                          const cf_film_options *options, void **state, cf_error *err);
 void cf_closed_free(void *state);
 cf_status cf_closed_fields(const void *state, const double **pressure,
                            const double **fraction, size_t *n_alpha, size_t *n_z);

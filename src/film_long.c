@@ -53,8 +53,7 @@ static double profile(const long_profile *lp, double x)
 static cf_status long_alloc(const cf_bearing *b, const cf_film_options *o, void **state,
                              cf_error *err)
 {
-    (void)b;
-    return cf_closed_alloc("long", o, state, err);
+    return cf_closed_alloc("long", b, o, state, err);
 }
 
 /* Zero of the profile in [a, b] where it changes sign (Illinois). */
@@ -175,19 +174,35 @@ static cf_status long_solve(void *state, const cf_bearing *b, const cf_film_inpu
             }
         }
     }
-    if (s->pressure) {
-        size_t na = s->options.n_alpha, nz = s->options.n_z;
-        for (size_t i = 0; i < na; ++i) {
-            double alpha = (i + 0.5) * 2.0 * CF_PI / na;
-            double p = k * profile(&lp, remainder(alpha - loc.psi, 2.0 * CF_PI));
-            for (size_t j = 0; j < nz; ++j)
-                s->pressure[j * na + i] = p > 0.0 ? p : 0.0;
-        }
-    }
+    s->last = loc;
+    s->profile_constant = lp.constant;
+    s->profile_offset = lp.offset;
     free(values);
     return CF_OK;
 }
 
+
+/* The field of the last solve on the grid's cell centres (the same at
+ * every z: an infinitely long bearing). */
+static cf_status long_tabulate(void *state)
+{
+    cf_closed_state *s = state;
+    if (!s->pressure)
+        return CF_ERR_INVALID;
+    const double R = s->bearing.radius, c = s->bearing.clearance;
+    const double k = 6.0 * s->bearing.viscosity * R * R / (c * c);
+    long_profile lp = {.eps = s->last.eps, .rotation = s->last.rotation,
+                       .squeeze = s->last.squeeze, .constant = s->profile_constant,
+                       .offset = s->profile_offset};
+    size_t na = s->options.n_alpha, nz = s->options.n_z;
+    for (size_t i = 0; i < na; ++i) {
+        double alpha = (i + 0.5) * 2.0 * CF_PI / na;
+        double p = k * profile(&lp, remainder(alpha - s->last.psi, 2.0 * CF_PI));
+        for (size_t j = 0; j < nz; ++j)
+            s->pressure[j * na + i] = p > 0.0 ? p : 0.0;
+    }
+    return CF_OK;
+}
 
 static const cf_film_type long_type = {
     .name = "long",
@@ -196,6 +211,7 @@ static const cf_film_type long_type = {
     .accept = NULL,
     .fields = cf_closed_fields,
     .free = cf_closed_free,
+    .tabulate = long_tabulate,
 };
 
 const cf_film_type *const cf_film_long = &long_type;

@@ -30,8 +30,7 @@
 static cf_status short_alloc(const cf_bearing *b, const cf_film_options *o, void **state,
                              cf_error *err)
 {
-    (void)b;
-    return cf_closed_alloc("short", o, state, err);
+    return cf_closed_alloc("short", b, o, state, err);
 }
 
 /* Mid-plane pressure over (3 mu L^2 / 4 c^2): (squeeze cos x - rotation sin x)/w^3. */
@@ -107,22 +106,31 @@ static cf_status short_solve(void *state, const cf_bearing *b, const cf_film_inp
         res->p_max = 0.0;
         res->p_max_angle = loc.psi;
     }
-    if (s->pressure) {
-        size_t na = s->options.n_alpha, nz = s->options.n_z;
-        for (size_t j = 0; j < nz; ++j) {
-            double z = -0.5 * L + (j + 0.5) * L / nz;
-            double axial = 3.0 * mu * (0.25 * L * L - z * z) / (c * c);
-            for (size_t i = 0; i < na; ++i) {
-                double alpha = (i + 0.5) * 2.0 * CF_PI / na;
-                double p = axial * midplane_shape(&loc, alpha - loc.psi);
-                s->pressure[j * na + i] = p > 0.0 ? p : 0.0;
-            }
-        }
-    }
+    s->last = loc;
     (void)err;
     return CF_OK;
 }
 
+
+/* The field of the last solve on the grid's cell centres. */
+static cf_status short_tabulate(void *state)
+{
+    cf_closed_state *s = state;
+    if (!s->pressure)
+        return CF_ERR_INVALID;
+    const double L = s->bearing.length, c = s->bearing.clearance, mu = s->bearing.viscosity;
+    size_t na = s->options.n_alpha, nz = s->options.n_z;
+    for (size_t j = 0; j < nz; ++j) {
+        double z = -0.5 * L + (j + 0.5) * L / nz;
+        double axial = 3.0 * mu * (0.25 * L * L - z * z) / (c * c);
+        for (size_t i = 0; i < na; ++i) {
+            double alpha = (i + 0.5) * 2.0 * CF_PI / na;
+            double p = axial * midplane_shape(&s->last, alpha - s->last.psi);
+            s->pressure[j * na + i] = p > 0.0 ? p : 0.0;
+        }
+    }
+    return CF_OK;
+}
 
 static const cf_film_type short_type = {
     .name = "short",
@@ -131,6 +139,7 @@ static const cf_film_type short_type = {
     .accept = NULL,
     .fields = cf_closed_fields,
     .free = cf_closed_free,
+    .tabulate = short_tabulate,
 };
 
 const cf_film_type *const cf_film_short = &short_type;

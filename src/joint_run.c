@@ -424,7 +424,9 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
     d.eps_limit = d.hybrid ? j->options.critical_eccentricity : LUBRICATED_LIMIT;
     d.eps_threshold = d.eps_limit;
     d.hold_until = -1e300;   /* no hold (finite, so a saved state stays finite) */
-    d.eps_margin = fmax(10.0 * options->rtol, 10.0 * options->atol / j->bearing.clearance);
+    /* e's absolute tolerance is atol times the clearance, so in eps the
+     * noise is rtol relative or atol absolute. */
+    d.eps_margin = 10.0 * fmax(options->rtol, options->atol);
     cf_integrator lub = {0}, contact = {0};
     cf_joint_stats local = {.min_film_thickness = INFINITY, .max_pressure = 0.0};
     cycle_extremes cycle = {.min_h = INFINITY, .max_p = 0.0};

@@ -209,8 +209,8 @@ static void energy_and_switches(void)
         CHECK(sw.lost > 0.0);                 /* a plastic impact loses energy */
         /* Events: eps_c to the event tolerance; a pin released on its own
          * boundary watches for its next entry a margin higher, 10 rtol or
-         * 10 atol/c if larger (joint_run.c). */
-        double margin = fmax(10 * o.rtol, 10 * o.atol / pin_a.clearance);
+         * 10 atol if larger (joint_run.c). */
+        double margin = 10 * fmax(o.rtol, o.atol);
         CHECK(sw.worst_eps <= 1.01 * margin);
         CHECK(sw.worst_jump <= 1e-12 * (5000 * rpm));
         if (i == 1)
@@ -371,7 +371,7 @@ static void every_film_model(void)
         CHECK(w.samples == 1081);
         /* eps stays below eps_c plus the event allowance (10 rtol for a
          * segment that starts on the boundary, joint_run.c). */
-        double margin = fmax(10 * o.rtol, 10 * o.atol / pin_a.clearance);
+        double margin = 10 * fmax(o.rtol, o.atol);
         CHECK(w.min_h >= pin_a.clearance * (1 - 0.9 - 1.01 * margin));
     }
 }

@@ -101,7 +101,7 @@ cf_status cf_bearing_table_write_point(FILE *out, const cf_bearing_point *point,
  * "alpha_deg [deg],z_mm [mm],p [Pa][,fraction [1]]", one row per cell
  * centre, alpha fastest.  CF_ERR_INVALID if the film keeps no field
  * (closed-form models: create them with options.store_fields = 1). */
-cf_status cf_bearing_fields_write(const cf_film *film, FILE *out, cf_error *err);
+cf_status cf_bearing_fields_write(cf_film *film, FILE *out, cf_error *err);
 
 /* ------------------------------------------------------------- inputs */
 

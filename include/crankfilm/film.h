@@ -62,8 +62,9 @@ typedef struct {
     cf_supply supply;          /* fvm only */
     double tolerance;          /* iterative cavitation solvers, relative */
     long max_iterations;
-    int store_fields;          /* short, long: tabulate p on the n_alpha x n_z
-                                  grid after every solve (fvm always has it) */
+    int store_fields;          /* short, long: keep p on the n_alpha x n_z grid,
+                                  tabulated when cf_film_fields asks (fvm
+                                  always has it) */
 } cf_film_options;
 
 /* Gümbel, no supply, 72 x 24 grid, tolerance 1e-10, 200 iterations. */
@@ -113,6 +114,10 @@ typedef struct {
     size_t (*memory_size)(const void *state);
     void (*memory_get)(const void *state, double *values);
     cf_status (*memory_set)(void *state, const double *values, cf_error *err);
+    /* Fills the fields of the last solve, for models that tabulate them
+     * only when asked (the closed forms); NULL for models that always
+     * have them. */
+    cf_status (*tabulate)(void *state);
 } cf_film_type;
 
 extern const cf_film_type *const cf_film_short;   /* Ocvirk, L/D -> 0 */
@@ -136,7 +141,9 @@ const cf_bearing *cf_film_bearing(const cf_film *film);
 cf_status cf_film_solve(cf_film *film, const cf_film_input *input,
                         cf_film_result *result, cf_error *err);
 cf_status cf_film_accept(cf_film *film);
-cf_status cf_film_fields(const cf_film *film, const double **pressure,
+/* The last solve's fields (tabulating them first if the model does so on
+ * demand); CF_ERR_INVALID if the film keeps none. */
+cf_status cf_film_fields(cf_film *film, const double **pressure,
                          const double **fraction, size_t *n_alpha, size_t *n_z);
 
 /* Non-zero when the model carries state between accepted solves (JFO). */
