@@ -120,14 +120,17 @@ static cf_status short_tabulate(void *state)
         return CF_ERR_INVALID;
     const double L = s->bearing.length, c = s->bearing.clearance, mu = s->bearing.viscosity;
     size_t na = s->options.n_alpha, nz = s->options.n_z;
-    for (size_t j = 0; j < nz; ++j) {
+    /* p separates: an angular shape (first row) times an axial parabola. */
+    double *shape = s->pressure;
+    for (size_t i = 0; i < na; ++i) {
+        double v = midplane_shape(&s->last, (i + 0.5) * 2.0 * CF_PI / na - s->last.psi);
+        shape[i] = v > 0.0 ? v : 0.0;
+    }
+    for (size_t j = nz; j-- > 0;) {
         double z = -0.5 * L + (j + 0.5) * L / nz;
         double axial = 3.0 * mu * (0.25 * L * L - z * z) / (c * c);
-        for (size_t i = 0; i < na; ++i) {
-            double alpha = (i + 0.5) * 2.0 * CF_PI / na;
-            double p = axial * midplane_shape(&s->last, alpha - s->last.psi);
-            s->pressure[j * na + i] = p > 0.0 ? p : 0.0;
-        }
+        for (size_t i = 0; i < na; ++i)
+            s->pressure[j * na + i] = axial * shape[i];
     }
     return CF_OK;
 }

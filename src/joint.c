@@ -149,7 +149,7 @@ cf_status cf_joint_speed(const cf_joint *j, double t, const double *y, double *o
     return CF_OK;
 }
 
-static void attach_fields(cf_joint *j, cf_joint_sample *s)
+void cf_joint_attach_fields(cf_joint *j, cf_joint_sample *s)
 {
     const double *p = NULL, *f = NULL;
     size_t na = 0, nz = 0;
@@ -286,7 +286,6 @@ cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
     double g2[2] = {r * ct + a2 * cp, r * st + a2 * sp};
     s->potential = -(g[0] * (m1 * g1[0] + m2 * g2[0] + m3 * x) +
                      g[1] * (m1 * g1[1] + m2 * g2[1] + m3 * d));
-    attach_fields(j, s);
     return CF_OK;
 }
 

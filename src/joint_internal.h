@@ -51,10 +51,14 @@ cf_status cf_joint_eval_lubricated_cached(cf_joint *j, double t, const double *y
 void cf_joint_forget(cf_joint *j);
 
 /* Everything at a lubricated state; solves the film (dt from the accepted
- * state).  Fields are attached to the sample when the film keeps them.
- * e_ddot (may be NULL) receives the relative acceleration of the pin. */
+ * state).  e_ddot (may be NULL) receives the relative acceleration of the
+ * pin. */
 cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
                                    cf_joint_sample *s, double *e_ddot, cf_error *err);
+
+/* Attaches the film's fields of its last solve to the sample (tabulating
+ * them if the film does so on demand): for samples that are emitted. */
+void cf_joint_attach_fields(cf_joint *j, cf_joint_sample *s);
 
 /* Everything at a contact state (pin at j->contact_e). */
 cf_status cf_joint_eval_contact(cf_joint *j, double t, const double *y,

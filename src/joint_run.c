@@ -352,6 +352,8 @@ static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
                            : cf_joint_eval_contact(e->d->j, t, yy, &s, err);
     if (status != CF_OK)
         return status;
+    if (mode == CF_MODE_LUBRICATED)
+        cf_joint_attach_fields(e->d->j, &s);
     s.work_drive = q[QUAD_DRIVE];
     s.work_damping = q[QUAD_DAMPING];
     s.work_load = q[QUAD_LOAD];
