@@ -28,3 +28,12 @@ if(BUILD_TESTING)
   add_test(NAME bench_joint_smoke COMMAND bench_joint --revolutions 0.2 --repeats 1 --grid 36x12)
   set_tests_properties(bench_joint_smoke PROPERTIES TIMEOUT 300)
 endif()
+
+# The steady-state bearing table and its inverse problem (issue 3).
+add_executable(bench_bearing bench_bearing.c)
+target_compile_options(bench_bearing PRIVATE ${CRANKFILM_WARNINGS})
+target_link_libraries(bench_bearing PRIVATE crankfilm)
+if(BUILD_TESTING)
+  add_test(NAME bench_bearing_smoke COMMAND bench_bearing --points 3 --repeats 1 --grid 36x12)
+  set_tests_properties(bench_bearing_smoke PROPERTIES TIMEOUT 120)
+endif()

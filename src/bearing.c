@@ -252,7 +252,7 @@ cf_status cf_bearing_steady_for_load(cf_bearing_steady *s, double load,
         if ((status = load_gap(s, lo, log_load, &g_lo, err)) != CF_OK)
             return status;
     }
-    double eps;
+    double eps = lo;   /* set by every branch below; the compiler cannot see brent() does */
     if (g_lo == 0.0)
         eps = lo;
     else if (g_hi == 0.0)
