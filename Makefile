@@ -6,7 +6,7 @@
 #                  again under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make install   install the library, headers, pkg-config file and program
 #                  (PREFIX=/usr/local by default)
-#   make bench     time the ideal model (bench/README.md)
+#   make bench     run the benchmarks (bench/README.md)
 #   make clean     remove the build folders and the demo's results
 #
 # Each target installs missing system packages first (scripts/install-deps.sh
