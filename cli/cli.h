@@ -47,6 +47,15 @@ void cli_progress_clear(cli_progress *p);
 void cli_install_stop_handlers(void);
 int cli_stop_requested(void);
 
+/* ------------------------------------------------------------- one run */
+
+/* `crankfilm run` once the case is loaded (main.c): makes dir, writes
+ * resolved.ini, runs the ideal model or (with a clearance joint)
+ * cli_run_joint, writes every file.  Returns an exit code.  The sweep's
+ * workers call it for each case, so a case runs exactly as `run` runs it. */
+int cli_run_case(const char *case_path, const char *dir, const cf_case *c, int quiet,
+                 int verbose);
+
 /* --------------------------------------------------------------- joint run */
 
 /* `crankfilm run` for a case with a clearance joint: the ideal model, then

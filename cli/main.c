@@ -404,41 +404,23 @@ static void print_summary(const char *dir, const cf_ideal_summary *m,
     printf("  results in %s/\n", dir);
 }
 
-static int command_run(const cli_args *a)
+/* Everything `crankfilm run` does once the case is loaded (cli.h). */
+int cli_run_case(const char *path, const char *dir, const cf_case *c, int quiet, int verbose)
 {
-    if (a->npositional != 1) {
-        fprintf(stderr, "crankfilm: run needs one case file\n%s", usage_run);
-        return CLI_EXIT_USAGE;
-    }
-    const char *path = a->positional[0];
-    char *dir_owned = NULL;
-    const char *dir = a->output_dir;
-    if (!dir) {
-        dir = dir_owned = default_output_dir(path);
-        if (!dir) {
-            fprintf(stderr, "crankfilm: out of memory\n");
-            return CLI_EXIT_USAGE;
-        }
-    }
-
     int code = CLI_EXIT_USAGE;
-    cf_units *units = NULL;
-    cf_case *c = NULL;
     cf_ideal *model = NULL;
     run_context ctx;
     memset(&ctx, 0, sizeof ctx);
     cf_error err;
     cf_error_clear(&err);
 
-    if (load_case(path, &units, &c) != 0)
-        goto done;
     if (cf_output_make_directory(dir, &err) != CF_OK ||
         cf_case_write_resolved(c, dir, "resolved.ini", &err) != CF_OK) {
         fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
         goto done;
     }
     if (c->has_joint) {
-        code = cli_run_joint(path, dir, c, a->quiet, a->verbose);
+        code = cli_run_joint(path, dir, c, quiet, verbose);
         goto done;
     }
     if (cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err) != CF_OK) {
@@ -453,7 +435,7 @@ static int command_run(const cli_args *a)
 
     cf_ideal_summary_init(&ctx.summary);
     cf_error_clear(&ctx.write_err);
-    cli_progress_init(&ctx.progress, !a->quiet && isatty(STDERR_FILENO));
+    cli_progress_init(&ctx.progress, !quiet && isatty(STDERR_FILENO));
     cli_install_stop_handlers();
 
     cf_run_stats stats;
@@ -512,10 +494,10 @@ static int command_run(const cli_args *a)
                 "results so far in %s/\n",
                 path, cli_num(tb, sizeof tb, end.t, 6), why,
                 cf_status_name(outcome), dir);
-    } else if (!a->quiet && jst == CF_OK) {
+    } else if (!quiet && jst == CF_OK) {
         print_summary(dir, &ctx.summary, &end);
     }
-    if (a->verbose)
+    if (verbose)
         print_stats(&stats);
 
     code = (outcome == CF_OK && jst == CF_OK) ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
@@ -525,6 +507,30 @@ static int command_run(const cli_args *a)
 done:
     cf_atomic_discard(ctx.csv);
     cf_ideal_free(model);
+    return code;
+}
+
+static int command_run(const cli_args *a)
+{
+    if (a->npositional != 1) {
+        fprintf(stderr, "crankfilm: run needs one case file\n%s", usage_run);
+        return CLI_EXIT_USAGE;
+    }
+    const char *path = a->positional[0];
+    char *dir_owned = NULL;
+    const char *dir = a->output_dir;
+    if (!dir) {
+        dir = dir_owned = default_output_dir(path);
+        if (!dir) {
+            fprintf(stderr, "crankfilm: out of memory\n");
+            return CLI_EXIT_USAGE;
+        }
+    }
+    int code = CLI_EXIT_USAGE;
+    cf_units *units = NULL;
+    cf_case *c = NULL;
+    if (load_case(path, &units, &c) == 0)
+        code = cli_run_case(path, dir, c, a->quiet, a->verbose);
     cf_case_free(c);
     cf_units_free(units);
     free(dir_owned);
