@@ -266,6 +266,8 @@ typedef struct {
     size_t grid[2];                       /* CF_KIND_GRID */
     double list[CF_MAX_SNAPSHOTS];        /* CF_KIND_ANGLE_LIST, in rad */
     size_t count;
+    const char *origin;  /* set by an override (cf_case_load_with): messages
+                            about the value name it instead of FILE:LINE */
 } cf_entry;
 
 typedef struct {
@@ -280,6 +282,11 @@ typedef struct {
     cf_entry entries[K_COUNT];
     cf_error error;             /* the first error; status CF_OK if none */
     int error_line;
+    /* Overrides: the one being applied (its origin replaces FILE:LINE in
+     * messages), and the override that made a section absent from the
+     * file. */
+    const char *origin;
+    const char *section_origin[CF_SEC_COUNT];
 } cf_parser;
 
 /* Records the first error only: later ones may be its consequences. */
@@ -318,6 +325,8 @@ static cf_status cf_key_error(cf_error *err, const char *path, const cf_entry *e
     va_start(ap, format);
     vsnprintf(why, sizeof why, format, ap);
     va_end(ap);
+    if (e->origin)
+        return cf_error_set(err, status, "%s: %s", e->origin, why);
     return cf_error_set(err, status, "%s:%d: [%s] %s = '%s': %s", path, e->line,
                         cf_section_names[cf_keys[key].section], cf_keys[key].name, e->text ? e->text : "",
                         why);
@@ -368,8 +377,18 @@ static int cf_find_section(const char *name)
     return -1;
 }
 
+/* "FILE:LINE" of the line being read, or the override being applied. */
+static const char *cf_here(const cf_parser *p, char *buf, size_t size)
+{
+    if (p->origin)
+        return p->origin;
+    snprintf(buf, size, "%s:%d", p->path, p->lineno);
+    return buf;
+}
+
 static void cf_unknown_section(cf_parser *p, const char *name)
 {
+    char here[CF_ERROR_MESSAGE_SIZE / 2];
     const char *best = NULL;
     size_t best_distance = (size_t)-1;
     int s;
@@ -381,22 +400,22 @@ static void cf_unknown_section(cf_parser *p, const char *name)
         }
     }
     if (best && cf_is_close(name, best, best_distance)) {
-        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: unknown section [%s] (did you mean [%s]?)", p->path,
-                       p->lineno, name, best);
+        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s: unknown section [%s] (did you mean [%s]?)",
+                       cf_here(p, here, sizeof here), name, best);
     } else {
         char all[256] = "";
         size_t used = 0;
         for (s = 0; s < CF_SEC_COUNT && used < sizeof all; ++s)
             used += (size_t)snprintf(all + used, sizeof all - used, "%s[%s]",
                                      s == 0 ? "" : s + 1 < CF_SEC_COUNT ? ", " : " and ", cf_section_names[s]);
-        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: unknown section [%s] (the sections are %s)", p->path,
-                       p->lineno, name, all);
+        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s: unknown section [%s] (the sections are %s)",
+                       cf_here(p, here, sizeof here), name, all);
     }
 }
 
 static void cf_unknown_key(cf_parser *p, const char *name)
 {
-    char known[512] = "", elsewhere[256] = "";
+    char known[512] = "", elsewhere[256] = "", here[CF_ERROR_MESSAGE_SIZE / 2];
     const char *best = NULL;
     size_t best_distance = (size_t)-1;
     size_t used = 0, used_elsewhere = 0;
@@ -423,15 +442,15 @@ static void cf_unknown_key(cf_parser *p, const char *name)
         }
     }
     if (used_elsewhere)
-        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: [%s] unknown key '%s' (it belongs in %s)", p->path,
-                       p->lineno, cf_section_names[p->section], name, elsewhere);
+        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s: [%s] unknown key '%s' (it belongs in %s)",
+                       cf_here(p, here, sizeof here), cf_section_names[p->section], name, elsewhere);
     else if (best && cf_is_close(name, best, best_distance))
-        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: [%s] unknown key '%s' (did you mean '%s'?)", p->path,
-                       p->lineno, cf_section_names[p->section], name, best);
+        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s: [%s] unknown key '%s' (did you mean '%s'?)",
+                       cf_here(p, here, sizeof here), cf_section_names[p->section], name, best);
     else
-        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s:%d: [%s] unknown key '%s' (the keys of [%s] are %s)",
-                       p->path, p->lineno, cf_section_names[p->section], name, cf_section_names[p->section],
-                       known);
+        cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s: [%s] unknown key '%s' (the keys of [%s] are %s)",
+                       cf_here(p, here, sizeof here), cf_section_names[p->section], name,
+                       cf_section_names[p->section], known);
 }
 
 /* Turns `line` (no newline) into what inih should see: leading blanks and
@@ -823,6 +842,9 @@ static cf_status cf_missing(const cf_resolver *r, cf_key_id key, const char *why
     if (r->p->section_line[s])
         return cf_error_set(r->err, CF_ERR_CONFIG, "%s:%d: [%s] missing required key '%s'%s", r->p->path,
                             r->p->section_line[s], cf_section_names[s], cf_keys[key].name, why);
+    if (r->p->section_origin[s])   /* the section comes from an override alone */
+        return cf_error_set(r->err, CF_ERR_CONFIG, "%s: [%s] missing required key '%s'%s", r->p->path,
+                            cf_section_names[s], cf_keys[key].name, why);
     return cf_error_set(r->err, CF_ERR_CONFIG, "%s: missing section [%s], with its required key '%s'%s",
                         r->p->path, cf_section_names[s], cf_keys[key].name, why);
 }
@@ -1312,7 +1334,12 @@ static cf_status cf_resolve_joint(cf_resolver *r)
     if (model == CF_MODEL_IDEAL) {
         cf_section_id sections[] = {CF_SEC_BEARING, CF_SEC_FILM};
         for (i = 0; i < CF_COUNT_OF(sections); ++i)
-            if (r->p->section_line[sections[i]])
+            if (r->p->section_origin[sections[i]] && !r->p->section_line[sections[i]])
+                return cf_error_set(r->err, CF_ERR_CONFIG,
+                                    "%s: section [%s] has no effect with [joint] model = ideal%s: set [joint] "
+                                    "model = lubricated or hybrid",
+                                    r->p->section_origin[sections[i]], cf_section_names[sections[i]], is_default);
+            else if (r->p->section_line[sections[i]])
                 return cf_error_set(r->err, CF_ERR_CONFIG,
                                     "%s:%d: section [%s] has no effect with [joint] model = ideal%s: set [joint] "
                                     "model = lubricated or hybrid, or remove the section",
@@ -1462,21 +1489,182 @@ void cf_case_free(cf_case *c)
     free(c->speed_table.path);
     cf_table_free(c->load_table.table);
     free(c->load_table.path);
+    for (size_t i = 0; i < c->n_overrides; ++i)
+        free(c->overrides[i]);
+    free(c->overrides);
     free(c);
 }
 
+/* ---------------------------------------------------------- overrides */
+
+/* "SECTION.KEY=VALUE", the origin of an override that has none. */
+static char *cf_override_text(const cf_override *o)
+{
+    size_t n = strlen(o->section) + strlen(o->key) + strlen(o->value) + 3;
+    char *text = malloc(n);
+    if (text)
+        snprintf(text, n, "%s.%s=%s", o->section, o->key, o->value);
+    return text;
+}
+
+/* Applies overrides[i] as if its key were in the file: after the file's
+ * last line, replacing the file's value or adding the key, parsed and
+ * checked by the same code (cf_parse_value).  origins[i] is what messages
+ * name.  Stops at the first error (p->error). */
+static void cf_apply_overrides(cf_parser *p, const cf_override *overrides, size_t n, char *const *origins)
+{
+    size_t i;
+    for (i = 0; i < n && p->error.status == CF_OK; ++i) {
+        const cf_override *o = &overrides[i];
+        const char *value = o->value;
+        size_t len;
+        cf_entry *e;
+        int s, k, key = -1;
+
+        p->origin = origins[i];
+        ++p->lineno;   /* overrides come after the file's lines, in order */
+        s = cf_find_section(o->section);
+        if (s < 0) {
+            cf_unknown_section(p, o->section);
+            break;
+        }
+        p->section = s;
+        for (k = 0; k < K_COUNT; ++k)
+            if ((int)cf_keys[k].section == s && strcmp(cf_keys[k].name, o->key) == 0)
+                key = k;
+        if (key < 0) {
+            cf_unknown_key(p, o->key);
+            break;
+        }
+        e = &p->entries[key];
+        if (e->origin) {
+            cf_parser_fail(p, p->lineno, CF_ERR_CONFIG, "%s: [%s] %s is overridden twice (also by %s)",
+                           origins[i], o->section, o->key, e->origin);
+            break;
+        }
+        while (isspace((unsigned char)*value))
+            ++value;
+        len = strlen(value);
+        while (len > 0 && isspace((unsigned char)value[len - 1]))
+            --len;
+        free(e->text);
+        e->text = malloc(len + 1);
+        if (!e->text) {
+            cf_parser_fail(p, p->lineno, CF_ERR_NOMEM, "%s: out of memory", origins[i]);
+            break;
+        }
+        memcpy(e->text, value, len);
+        e->text[len] = '\0';
+        e->line = p->lineno;
+        e->origin = origins[i];
+        if (!p->section_line[s] && !p->section_origin[s])
+            p->section_origin[s] = origins[i];
+        cf_parse_value(p, (cf_key_id)key, e->text);
+    }
+    p->origin = NULL;
+}
+
+/* The overrides as the resolved case names them (comments). */
+static cf_status cf_keep_overrides(cf_case *c, const cf_override *overrides, size_t n, char *const *origins)
+{
+    size_t i;
+    if (n == 0)
+        return CF_OK;
+    c->overrides = calloc(n, sizeof *c->overrides);
+    if (!c->overrides)
+        return CF_ERR_NOMEM;
+    for (i = 0; i < n; ++i) {
+        const cf_override *o = &overrides[i];
+        size_t len = strlen(o->section) + strlen(o->key) + strlen(o->value) + strlen(origins[i]) + 16;
+        c->overrides[i] = malloc(len);
+        if (!c->overrides[i])
+            return CF_ERR_NOMEM;
+        snprintf(c->overrides[i], len, "[%s] %s = %s (%s)", o->section, o->key, o->value, origins[i]);
+        c->n_overrides = i + 1;
+    }
+    return CF_OK;
+}
+
 cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out, cf_error *err)
+{
+    return cf_case_load_with(path, units, NULL, 0, out, err);
+}
+
+cf_status cf_case_key_unit(const char *section, const char *key, const char *origin, const char **si_unit,
+                           cf_error *err)
+{
+    cf_parser p;
+    char *made = NULL;
+    int s, k;
+
+    if (si_unit)
+        *si_unit = NULL;
+    if (!section || !key || !si_unit)
+        return cf_error_set(err, CF_ERR_INVALID, "cf_case_key_unit: NULL argument");
+    memset(&p, 0, sizeof p);
+    cf_error_clear(&p.error);
+    if (!origin) {
+        cf_override o = {section, key, "", NULL};
+        origin = made = cf_override_text(&o);
+        if (!made)
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory");
+    }
+    p.origin = origin;
+    p.path = "";
+    s = cf_find_section(section);
+    if (s < 0) {
+        cf_unknown_section(&p, section);
+    } else {
+        p.section = s;
+        for (k = 0; k < K_COUNT; ++k)
+            if ((int)cf_keys[k].section == s && strcmp(cf_keys[k].name, key) == 0) {
+                if (cf_keys[k].kind == CF_KIND_NUMBER || cf_keys[k].kind == CF_KIND_INTEGER)
+                    *si_unit = cf_keys[k].unit;
+                free(made);
+                return CF_OK;
+            }
+        cf_unknown_key(&p, key);
+    }
+    free(made);
+    return cf_error_set(err, p.error.status, "%s", p.error.message);
+}
+
+cf_status cf_case_load_with(const char *path, const cf_units *units, const cf_override *overrides,
+                            size_t n_overrides, cf_case **out, cf_error *err)
 {
     cf_parser p;
     cf_resolver r;
     cf_case *c = NULL;
     cf_status status;
     int result, k;
+    char **origins = NULL, **made = NULL;
+    size_t i;
 
     if (out)
         *out = NULL;
-    if (!path || !units || !out)
+    if (!path || !units || !out || (n_overrides && !overrides))
         return cf_error_set(err, CF_ERR_INVALID, "cf_case_load: NULL argument");
+    for (i = 0; i < n_overrides; ++i)
+        if (!overrides[i].section || !overrides[i].key || !overrides[i].value)
+            return cf_error_set(err, CF_ERR_INVALID, "cf_case_load_with: override %zu has a NULL field", i + 1);
+    if (n_overrides) {
+        origins = calloc(n_overrides, sizeof *origins);
+        made = calloc(n_overrides, sizeof *made);
+        for (i = 0; origins && made && i < n_overrides; ++i) {
+            if (overrides[i].origin)
+                origins[i] = (char *)overrides[i].origin;
+            else if (!(origins[i] = made[i] = cf_override_text(&overrides[i])))
+                break;
+        }
+        if (!origins || !made || i < n_overrides) {
+            if (made)
+                for (i = 0; i < n_overrides; ++i)
+                    free(made[i]);
+            free(made);
+            free(origins);
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory reading '%s'", path);
+        }
+    }
 
     memset(&p, 0, sizeof p);
     p.path = path;
@@ -1484,8 +1672,10 @@ cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out, c
     p.section = -1;
     cf_error_clear(&p.error);
     p.file = fopen(path, "r");
-    if (!p.file)
-        return cf_error_set(err, CF_ERR_IO, "cannot open the case file '%s': %s", path, strerror(errno));
+    if (!p.file) {
+        status = cf_error_set(err, CF_ERR_IO, "cannot open the case file '%s': %s", path, strerror(errno));
+        goto done;
+    }
 
     result = ini_parse_stream(cf_read_line, &p, cf_handle, &p);
     fclose(p.file);
@@ -1499,6 +1689,8 @@ cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out, c
     } else if (result == -2 && p.error.status == CF_OK) {
         cf_parser_fail(&p, 0, CF_ERR_NOMEM, "%s: out of memory", path);
     }
+    if (p.error.status == CF_OK)
+        cf_apply_overrides(&p, overrides, n_overrides, origins);
     if (p.error.status != CF_OK) {
         status = cf_error_set(err, p.error.status, "%s", p.error.message);
         goto done;
@@ -1506,7 +1698,8 @@ cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out, c
 
     c = calloc(1, sizeof *c);
     if (!c || !(c->source_path = strdup(path)) ||
-        !(c->title = strdup(p.entries[K_TITLE].line ? p.entries[K_TITLE].text : ""))) {
+        !(c->title = strdup(p.entries[K_TITLE].line ? p.entries[K_TITLE].text : "")) ||
+        cf_keep_overrides(c, overrides, n_overrides, origins) != CF_OK) {
         status = cf_error_set(err, CF_ERR_NOMEM, "out of memory reading '%s'", path);
         goto done;
     }
@@ -1526,6 +1719,11 @@ done:
     cf_case_free(c);
     for (k = 0; k < K_COUNT; ++k)
         free(p.entries[k].text);
+    if (made)
+        for (i = 0; i < n_overrides; ++i)
+            free(made[i]);
+    free(made);
+    free(origins);
     return status;
 }
 
@@ -1907,6 +2105,9 @@ static cf_status cf_write_case(FILE *f, const void *what, cf_error *err)
     fprintf(f, "# crankfilm resolved case: every key, in SI, defaults filled in.\n");
     if (c->source_path && !strpbrk(c->source_path, "\r\n"))
         fprintf(f, "# Read from %s.\n", c->source_path);
+    for (size_t i = 0; i < c->n_overrides; ++i)
+        if (!strpbrk(c->overrides[i], "\r\n"))
+            fprintf(f, "# Override: %s\n", c->overrides[i]);
     fprintf(f, "\n[case]\ntitle =%s%s\n", c->title && *c->title ? " " : "", c->title ? c->title : "");
     fprintf(f, "\n[mechanism]\n");
     cf_put(f, "crank_length", m->crank_length, "m");

@@ -63,6 +63,11 @@ typedef struct {
     const cf_film_type *film_type;      /* [film] model; its name: film_type->name */
     cf_film_options film;               /* [film]; store_fields = fields.enabled */
     cf_field_options fields;            /* [output] fields, snapshots */
+
+    /* The overrides it was loaded with (cf_case_load_with), one line each,
+     * "[section] key = value (origin)": the resolved case names them. */
+    size_t n_overrides;
+    char **overrides;
 } cf_case;
 
 /* Reads and validates a case file.  On error *out is NULL and err names the
@@ -70,6 +75,33 @@ typedef struct {
 cf_status cf_case_load(const char *path, const cf_units *units, cf_case **out,
                        cf_error *err);
 void cf_case_free(cf_case *c);
+
+/* One key set from outside the file, "SECTION.KEY=VALUE" (a sweep's
+ * --vary): `value` is text as it would be written in the file ("10 um",
+ * "fvm").  origin says where it came from, for messages; NULL: the
+ * override's own "SECTION.KEY=VALUE". */
+typedef struct {
+    const char *section, *key, *value, *origin;
+} cf_override;
+
+/* cf_case_load, then each override as if its key were in the file, after
+ * the file's last line: it replaces the file's value or adds the key (and
+ * its section), with every check and message of a file value, except that
+ * a message about an overridden value starts with its origin instead of
+ * FILE:LINE ("--vary bearing.clearance=0 um: expected a positive length
+ * in m").  An unknown section or key is an error as in a file; so is a key
+ * overridden twice.  Strings need only last the call. */
+cf_status cf_case_load_with(const char *path, const cf_units *units,
+                            const cf_override *overrides, size_t n_overrides,
+                            cf_case **out, cf_error *err);
+
+/* Whether SECTION.KEY is a key of a case file, and what it takes: for a
+ * number (or whole number) *si_unit is its SI unit ("m", "Pa.s", "1"),
+ * for anything else (a word, a file, a grid) NULL.  An unknown section or
+ * key is CF_ERR_CONFIG, with the file's message ("did you mean") after
+ * origin (NULL: "SECTION.KEY="). */
+cf_status cf_case_key_unit(const char *section, const char *key, const char *origin,
+                           const char **si_unit, cf_error *err);
 
 /* Reads a table file: '#' comments, a header line naming each column with
  * its unit in brackets ("crank_angle [deg], pressure [bar]"), then rows of
