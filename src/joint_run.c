@@ -413,6 +413,333 @@ typedef struct {
     int count;
 } switch_history;
 
+/* Everything one run carries from step to step. */
+typedef struct {
+    cf_joint *j;
+    const cf_run_options *options;
+    driver d;
+    emitter e;
+    cf_joint_stats local;
+    cycle_extremes cycle;
+    cf_steady_watch watch;
+    switch_history history;
+    cf_output_grid grid;
+    cf_integrator lub, contact, *in;   /* in: the current mode's */
+    cf_integrator_setup lub_setup, contact_setup;
+    double lub_atol[LUB_STATES];
+    int directions[ROOT_COUNT];
+    cf_joint_mode mode;
+    int converged;                     /* the steady state was reached */
+    double t0, stop, contact_since;
+    double y0[LUB_STATES], q0[QUAD_COUNT];   /* where the run started */
+    cf_switch_fn on_switch;
+    void *switch_user;
+} run;
+
+/* Sets up the run: the start state (the rigid motion with the pin at its
+ * initial e, or where a saved run stopped), the event bookkeeping, the two
+ * integrators' set-ups, and the first sample. */
+static cf_status start_run(run *r, cf_error *err)
+{
+    cf_joint *j = r->j;
+    const cf_run_options *o = r->options;
+    const cf_drive *drive = &j->drive;
+    driver *d = &r->d;
+    const double two_pi = 2.0 * CF_PI;
+    cf_status status = cf_run_options_check(o, err);
+
+    const double *sv = j->start ? j->start->values : NULL;
+    double *y = r->y0, *q = r->q0;
+    double omega0 = drive->initial_speed, alpha0;
+    r->t0 = sv ? sv[ST_T] : 0.0;
+    r->mode = sv ? (cf_joint_mode)sv[ST_MODE] : CF_MODE_LUBRICATED;
+    if (status == CF_OK && cf_drive_is_prescribed(drive))
+        status = cf_ideal_prescribed(j->rigid, r->t0, &y[0], &omega0, &alpha0, err);
+    else
+        y[0] = drive->initial_angle;
+    y[1] = omega0;
+    y[2] = j->contact_e[0] = j->options.initial_eccentricity[0];
+    y[3] = j->contact_e[1] = j->options.initial_eccentricity[1];
+    cf_steady_init(&r->watch, 4, o->steady_tolerance);
+    if (sv) {
+        memcpy(y, sv + ST_Y, sizeof r->y0);
+        memcpy(q, sv + ST_WORK, sizeof r->q0);
+        if (!cf_drive_is_prescribed(drive))
+            omega0 = y[1];
+        j->contact_e[0] = sv[ST_CONTACT_E];
+        j->contact_e[1] = sv[ST_CONTACT_E + 1];
+        r->e.energy_switches = sv[ST_ENERGY_SWITCHES];
+        d->hold_until = sv[ST_HOLD_UNTIL];
+        d->eps_threshold = sv[ST_EPS_THRESHOLD];
+        r->watch.cycles = (long)sv[ST_STEADY_CYCLES];
+        memcpy(r->watch.previous, sv + ST_STEADY_PREVIOUS, sizeof r->watch.previous);
+        r->cycle.min_h = sv[ST_CYCLE_MIN_H];
+        r->cycle.max_p = sv[ST_CYCLE_MAX_P];
+        if (status == CF_OK)
+            status = cf_film_memory_set(j->film, sv + ST_FIXED, (size_t)sv[ST_FILM_COUNT],
+                                        err);
+    }
+    if (status == CF_OK)
+        status = cf_ideal_set_pin_eccentricity(j->rigid, j->contact_e, err);
+    d->theta0 = sv ? sv[ST_THETA0] : y[0];
+    /* A steady-state run stops at revolution boundaries: the end root marks
+     * each one and moves on while the run goes on. */
+    d->theta_end = sv ? sv[ST_THETA_END]
+                      : y[0] + (o->end_type == CF_END_STEADY ? 1.0 : o->revolutions) * two_pi;
+    d->counts_angle = o->end_type != CF_END_TIME || o->grid_type == CF_GRID_ANGLE;
+    d->ends_by_angle = o->end_type != CF_END_TIME;
+    if (status == CF_OK && d->counts_angle && !(omega0 > 0.0))
+        status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
+                              "the crank speed at t = %.9g s is %.9g rad/s: a run that ends "
+                              "after revolutions or samples on a crank-angle grid needs "
+                              "the crank turning forward", r->t0, omega0);
+
+    r->stop = o->end_type == CF_END_TIME ? o->end_time : INFINITY;
+    if (drive->type == CF_DRIVE_SPEED_TABLE && cf_table_last(drive->speed_table) < r->stop)
+        r->stop = cf_table_last(drive->speed_table);
+
+    /* Roots that do not apply are held at a constant (root functions keep
+     * their number): the end root only for runs measured in revolutions,
+     * the stall root only for angle-counted runs. */
+    r->directions[ROOT_MODE] = +1;
+    r->directions[ROOT_END] = +1;
+    r->directions[ROOT_STOP] = -1;
+    r->lub_setup = (cf_integrator_setup){
+        .n = LUB_STATES, .n_quad = QUAD_COUNT, .n_roots = ROOT_COUNT, .rhs = lub_rhs,
+        .quad_rhs = lub_quad, .roots = lub_roots, .root_directions = r->directions,
+        .user = d, .rtol = o->rtol, .atol = o->atol, .max_step = o->max_step};
+    /* atol is an angle tolerance; the eccentricity takes it as a fraction
+     * of the clearance, its rate as that fraction per crank radian. */
+    const double c = j->bearing.clearance, rate = fmax(fabs(omega0), 1.0);
+    const double atol[LUB_STATES] = {o->atol, o->atol, o->atol * c, o->atol * c,
+                                     o->atol * c * rate, o->atol * c * rate};
+    memcpy(r->lub_atol, atol, sizeof atol);
+    r->lub_setup.atol_vector = r->lub_atol;
+    r->contact_setup = r->lub_setup;
+    r->contact_setup.atol_vector = NULL;
+    r->contact_setup.n = CONTACT_STATES;
+    r->contact_setup.rhs = contact_rhs;
+    r->contact_setup.quad_rhs = contact_quad;
+    r->contact_setup.roots = contact_roots;
+
+    j->film_accepted_t = sv ? sv[ST_FILM_ACCEPTED_T] : r->t0;
+    cf_joint_forget(j);
+    r->in = r->e.in = r->mode == CF_MODE_LUBRICATED ? &r->lub : &r->contact;
+    r->contact_since = r->t0;
+    if (status == CF_OK)
+        status = cf_integrator_init(r->in, r->mode == CF_MODE_LUBRICATED ? &r->lub_setup
+                                                                         : &r->contact_setup,
+                                    r->t0, y, q, err);
+    if (status == CF_OK && isfinite(r->stop))
+        status = cf_integrator_stop_time(r->in, r->stop, err);
+    if (status == CF_OK && !sv && cf_film_has_memory(j->film)) {
+        cf_joint_sample s;   /* the film starts in its steady state */
+        status = cf_joint_eval_lubricated(j, r->t0, y, &s, NULL, err);
+        if (status == CF_OK)
+            status = cf_film_accept(j->film);
+        cf_joint_forget(j);
+    }
+    r->grid = (cf_output_grid){.type = o->grid_type, .step = o->grid_step,
+                               .theta0 = d->theta0, .next = sv ? (long)sv[ST_GRID_NEXT] : 1};
+    if (status == CF_OK)
+        status = emit(&r->e, r->mode, r->t0, y, q, NAN, err);
+    return status;
+}
+
+/* Records the revolution that ended at t in the steady-state watch; 1 when
+ * the run is to end there. */
+static int revolution_ends_run(run *r, double t, cf_error *err, cf_status *status)
+{
+    cf_joint *j = r->j;
+    const double *yy = N_VGetArrayPointer(r->in->y);
+    double omega, alpha;
+    *status = cf_joint_speed(j, t, yy, &omega, &alpha, err);
+    if (*status != CF_OK)
+        return 1;
+    double eps = r->mode == CF_MODE_LUBRICATED
+                     ? ratio_of(j, yy)
+                     : hypot(j->contact_e[0], j->contact_e[1]) / j->bearing.clearance;
+    const double value[4] = {omega, eps, r->cycle.min_h, r->cycle.max_p};
+    const double scale[4] = {fabs(omega), 1.0, j->bearing.clearance, r->cycle.max_p};
+    r->converged = cf_steady_record(&r->watch, value, scale);
+    r->cycle.min_h = INFINITY;
+    r->cycle.max_p = 0.0;
+    return r->converged || r->watch.cycles >= (long)r->options->revolutions;
+}
+
+/* Chattering: this switch completes too many within a small crank angle.
+ * Either stops the run (chatter_stop) or starts a hold. */
+static cf_status check_chatter(run *r, cf_switch_event *ev, double t_event, cf_error *err)
+{
+    const cf_joint_options *jo = &r->j->options;
+    switch_history *h = &r->history;
+    int n = jo->chatter_switches;
+    h->angles[h->count % 64] = ev->theta;
+    ++h->count;
+    ev->chatter = n <= 64 && h->count >= n &&
+                  ev->theta - h->angles[(h->count - n) % 64] < jo->chatter_angle;
+    if (!ev->chatter)
+        return CF_OK;
+    if (jo->chatter_stop) {
+        double first = h->angles[(h->count - n) % 64];
+        return cf_error_set(
+            err, CF_ERR_CHATTER,
+            "the joint switched %d times within %.3g deg of crank angle (t = %.9g s, %.6g "
+            "revolutions in): at eccentricity ratio %.4g the film pushes the pin off the "
+            "wall with %.4g N against a joint load of %.4g N, yet the pin released into "
+            "the film returns to the wall at once (its tangential motion, held by the "
+            "contact, takes the film's load capacity away)",
+            n, (ev->theta - first) * 180.0 / CF_PI, t_event,
+            (ev->theta - r->d.theta0) / (2.0 * CF_PI), ev->eccentricity_ratio, ev->film_push,
+            ev->load);
+    }
+    r->d.hold_until = ev->theta + jo->chatter_angle;
+    h->count = 0;
+    ++r->local.chatter_episodes;
+    return CF_OK;
+}
+
+/* The switches at t_event: into contact, and straight back out if the pin
+ * may leave the wall at once (an impact); or back to lubricated.  Restarts
+ * the new mode's integrator from the mapped state. */
+static cf_status switch_modes(run *r, double t_event, double *theta_after, cf_error *err)
+{
+    cf_joint *j = r->j;
+    driver *d = &r->d;
+    double ys[LUB_STATES], qs[QUAD_COUNT];
+    cf_status status = cf_integrator_interpolate(r->in, t_event, ys, qs, err);
+    for (int pass = 0; status == CF_OK && pass < 2; ++pass) {
+        cf_switch_event ev;
+        double y_new[LUB_STATES], drive_work = 0.0, separation = 0.0;
+        /* CVodeReInit resets the counters: count what the mode we leave did. */
+        cf_integrator_add_stats(r->in, &r->local.integrator);
+        if (r->mode == CF_MODE_LUBRICATED) {
+            cf_joint_sample at_event;
+            status = cf_joint_eval_lubricated(j, t_event, ys, &at_event, NULL, err);
+            if (status == CF_OK) {
+                track_extremes(&r->local, &r->cycle, &at_event);
+                status = to_contact(d, t_event, ys, y_new, &drive_work, &separation, &ev, err);
+            }
+            if (status != CF_OK)
+                break;
+            qs[QUAD_DRIVE] += drive_work;
+            r->e.energy_switches += ev.energy_lost;
+            status = r->contact.cvode
+                         ? cf_integrator_reinit(&r->contact, t_event, y_new, qs, err)
+                         : cf_integrator_init(&r->contact, &r->contact_setup, t_event, y_new,
+                                              qs, err);
+            r->in = r->e.in = &r->contact;
+            r->mode = CF_MODE_CONTACT;
+            r->contact_since = t_event;
+        } else {
+            status = to_lubricated(d, t_event, ys, y_new, &ev, err);
+            if (status != CF_OK)
+                break;
+            /* The pin starts on the event's own boundary: a hair of
+             * integration noise must not count as a new crossing. */
+            d->eps_threshold = fmax(d->eps_limit, ev.eccentricity_ratio) + d->eps_margin;
+            status = r->lub.cvode   /* not yet, in a run restarted in contact */
+                         ? cf_integrator_reinit(&r->lub, t_event, y_new, qs, err)
+                         : cf_integrator_init(&r->lub, &r->lub_setup, t_event, y_new, qs, err);
+            r->local.time_in_contact += t_event - r->contact_since;
+            r->in = r->e.in = &r->lub;
+            r->mode = CF_MODE_LUBRICATED;
+        }
+        if (status == CF_OK && isfinite(r->stop))
+            status = cf_integrator_stop_time(r->in, r->stop, err);
+        if (status != CF_OK)
+            break;
+        ++r->local.switches;
+        memcpy(ys, y_new, sizeof y_new);
+        status = check_chatter(r, &ev, t_event, err);
+        if (status != CF_OK)
+            break;
+        if (r->on_switch && r->on_switch(&ev, r->switch_user))
+            return cf_error_set(err, CF_STOPPED_BY_CALLER, "the switch log stopped the run "
+                                "at t = %.9g s", t_event);
+        int leaves = r->mode == CF_MODE_CONTACT && !(ev.theta < d->hold_until) &&
+                     return_criterion(j, ev.film_push, ev.load, separation) > 0.0;
+        if (!leaves)
+            break;
+    }
+    *theta_after = ys[0];
+    return status;
+}
+
+/* At the end of an accepted step: the film's extremes, the event threshold
+ * once the pin is clear of the boundary, and a film with memory advanced
+ * to the accepted state. */
+static cf_status accept_step(run *r, double t, cf_error *err)
+{
+    cf_joint *j = r->j;
+    driver *d = &r->d;
+    const double *yy = N_VGetArrayPointer(r->in->y);
+    /* Both event functions are negative here: no crossing is made or lost. */
+    if (r->mode == CF_MODE_LUBRICATED && d->eps_threshold > d->eps_limit &&
+        ratio_of(j, yy) < d->eps_limit - d->eps_margin)
+        d->eps_threshold = d->eps_limit;
+    int memory = cf_film_has_memory(j->film);
+    if (r->mode != CF_MODE_LUBRICATED && !memory)
+        return CF_OK;
+    cf_joint_sample s;
+    double push, load, separation;
+    cf_status status;
+    /* Accepting commits the film's last solve, so a film with memory must
+     * solve this very state; others may reuse the root function's. */
+    if (r->mode == CF_MODE_LUBRICATED)
+        status = memory ? cf_joint_eval_lubricated(j, t, yy, &s, NULL, err)
+                        : cf_joint_eval_lubricated_cached(j, t, yy, &s, NULL, err);
+    else
+        status = cf_joint_eval_contact(j, t, yy, &s, err);
+    if (status == CF_OK && r->mode == CF_MODE_CONTACT)
+        status = cf_joint_contact_balance(j, t, &s, &push, &load, &separation, err);
+    if (status == CF_OK)
+        track_extremes(&r->local, &r->cycle, &s);
+    if (status == CF_OK && memory) {
+        status = cf_film_accept(j->film);
+        j->film_accepted_t = t;
+        cf_joint_forget(j);
+    }
+    return status;
+}
+
+/* The state reached at t_end, to continue from (cf_joint_final_state). */
+static void keep_final_state(run *r, double t_end)
+{
+    cf_joint *j = r->j;
+    cf_run_state *final = cf_run_state_new(CF_STATE_JOINT, cf_film_memory_size(j->film));
+    if (!final)
+        return;
+    double *v = final->values, y_end[LUB_STATES], q_end[QUAD_COUNT];
+    memcpy(y_end, r->y0, sizeof y_end);
+    memcpy(q_end, r->q0, sizeof q_end);
+    if (r->in->cvode && t_end > r->t0 &&
+        cf_integrator_interpolate(r->in, t_end, y_end, q_end, NULL) != CF_OK)
+        t_end = r->t0;
+    if (r->mode == CF_MODE_CONTACT)
+        for (int i = CONTACT_STATES; i < LUB_STATES; ++i)
+            y_end[i] = 0.0;
+    v[ST_T] = t_end;
+    v[ST_THETA0] = r->d.theta0;
+    v[ST_MODE] = (double)r->mode;
+    memcpy(v + ST_Y, y_end, sizeof y_end);
+    v[ST_CONTACT_E] = j->contact_e[0];
+    v[ST_CONTACT_E + 1] = j->contact_e[1];
+    memcpy(v + ST_WORK, q_end, sizeof q_end);
+    v[ST_ENERGY_SWITCHES] = r->e.energy_switches;
+    v[ST_FILM_ACCEPTED_T] = j->film_accepted_t;
+    v[ST_HOLD_UNTIL] = r->d.hold_until;
+    v[ST_EPS_THRESHOLD] = r->d.eps_threshold;
+    v[ST_THETA_END] = r->d.theta_end;
+    v[ST_STEADY_CYCLES] = (double)r->watch.cycles;
+    memcpy(v + ST_STEADY_PREVIOUS, r->watch.previous, sizeof r->watch.previous);
+    v[ST_CYCLE_MIN_H] = isfinite(r->cycle.min_h) ? r->cycle.min_h : 1e300;
+    v[ST_CYCLE_MAX_P] = r->cycle.max_p;
+    v[ST_GRID_NEXT] = (double)r->grid.next;
+    cf_film_memory_get(j->film, v + ST_FIXED);
+    cf_run_state_free(j->final);
+    j->final = final;
+}
 
 cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                        cf_joint_sample_fn on_sample, void *sample_user,
@@ -421,213 +748,104 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                        cf_joint_stats *stats, cf_run_end *end, cf_error *err)
 {
     const double wall0 = cf_wall_clock(), two_pi = 2.0 * CF_PI;
-    const cf_drive *drive = &j->drive;
-    driver d = {.j = j, .options = options, .hybrid = j->options.model == CF_JOINT_HYBRID};
-    d.eps_limit = d.hybrid ? j->options.critical_eccentricity : LUBRICATED_LIMIT;
-    d.eps_threshold = d.eps_limit;
-    d.hold_until = -1e300;   /* no hold (finite, so a saved state stays finite) */
+    static const run blank;
+    run *r = malloc(sizeof *r);   /* large: keep it off the stack */
+    if (!r)
+        return cf_error_set(err, CF_ERR_NOMEM, "out of memory for the run");
+    *r = blank;
+    r->j = j;
+    r->options = options;
+    r->on_switch = on_switch;
+    r->switch_user = switch_user;
+    driver *d = &r->d;
+    *d = (driver){.j = j, .options = options, .hybrid = j->options.model == CF_JOINT_HYBRID};
+    d->eps_limit = d->hybrid ? j->options.critical_eccentricity : LUBRICATED_LIMIT;
+    d->eps_threshold = d->eps_limit;
+    d->hold_until = -1e300;   /* no hold (finite, so a saved state stays finite) */
     /* e's absolute tolerance is atol times the clearance, so in eps the
      * noise is rtol relative or atol absolute. */
-    d.eps_margin = 10.0 * fmax(options->rtol, options->atol);
-    cf_integrator lub = {0}, contact = {0};
-    cf_joint_stats local = {.min_film_thickness = INFINITY, .max_pressure = 0.0};
-    cycle_extremes cycle = {.min_h = INFINITY, .max_p = 0.0};
-    emitter e = {.d = &d, .on_sample = on_sample, .user = sample_user, .stats = &local,
-                 .cycle = &cycle};
-    switch_history history = {.count = 0};
-    cf_status status = cf_run_options_check(options, err);
+    d->eps_margin = 10.0 * fmax(options->rtol, options->atol);
+    r->local = (cf_joint_stats){.min_film_thickness = INFINITY, .max_pressure = 0.0};
+    r->cycle = (cycle_extremes){.min_h = INFINITY, .max_p = 0.0};
+    r->e = (emitter){.d = d, .on_sample = on_sample, .user = sample_user,
+                     .stats = &r->local, .cycle = &r->cycle};
 
-    /* Initial state: the rigid motion with the pin at its initial e, or
-     * where a saved run stopped. */
-    const double *sv = j->start ? j->start->values : NULL;
-    const double t0 = sv ? sv[ST_T] : 0.0;
-    double y[LUB_STATES] = {0}, q[QUAD_COUNT] = {0};
-    double omega0 = drive->initial_speed, alpha0;
-    cf_joint_mode mode = sv ? (cf_joint_mode)sv[ST_MODE] : CF_MODE_LUBRICATED;
-    if (status == CF_OK && cf_drive_is_prescribed(drive))
-        status = cf_ideal_prescribed(j->rigid, t0, &y[0], &omega0, &alpha0, err);
-    else
-        y[0] = drive->initial_angle;
-    y[1] = omega0;
-    y[2] = j->contact_e[0] = j->options.initial_eccentricity[0];
-    y[3] = j->contact_e[1] = j->options.initial_eccentricity[1];
-    cf_steady_watch watch;
-    cf_steady_init(&watch, 4, options->steady_tolerance);
-    if (sv) {
-        memcpy(y, sv + ST_Y, sizeof y);
-        memcpy(q, sv + ST_WORK, sizeof q);
-        if (!cf_drive_is_prescribed(drive))
-            omega0 = y[1];
-        j->contact_e[0] = sv[ST_CONTACT_E];
-        j->contact_e[1] = sv[ST_CONTACT_E + 1];
-        e.energy_switches = sv[ST_ENERGY_SWITCHES];
-        d.hold_until = sv[ST_HOLD_UNTIL];
-        d.eps_threshold = sv[ST_EPS_THRESHOLD];
-        watch.cycles = (long)sv[ST_STEADY_CYCLES];
-        memcpy(watch.previous, sv + ST_STEADY_PREVIOUS, sizeof watch.previous);
-        cycle.min_h = sv[ST_CYCLE_MIN_H];
-        cycle.max_p = sv[ST_CYCLE_MAX_P];
-        if (status == CF_OK)
-            status = cf_film_memory_set(j->film, sv + ST_FIXED,
-                                        (size_t)sv[ST_FILM_COUNT], err);
-    }
-    if (status == CF_OK)
-        status = cf_ideal_set_pin_eccentricity(j->rigid, j->contact_e, err);
-    d.theta0 = sv ? sv[ST_THETA0] : y[0];
-    const int steady = options->end_type == CF_END_STEADY;
-    /* A steady-state run stops at revolution boundaries: the end root marks
-     * each one and moves on while the run goes on. */
-    d.theta_end = sv ? sv[ST_THETA_END]
-                     : y[0] + (steady ? 1.0 : options->revolutions) * two_pi;
-    int converged = 0;
-    double theta_now = y[0];
-    int counts_angle = options->end_type != CF_END_TIME ||
-                       options->grid_type == CF_GRID_ANGLE;
-    if (status == CF_OK && counts_angle && !(omega0 > 0.0))
-        status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
-                              "the crank speed at t = 0 is %.9g rad/s: a run that ends "
-                              "after revolutions or samples on a crank-angle grid needs "
-                              "the crank turning forward", omega0);
-
-    /* Roots that do not apply are held at a constant (roots functions keep
-     * their number): the end root only for runs measured in revolutions,
-     * the stall root only for angle-counted runs. */
-    d.ends_by_angle = options->end_type != CF_END_TIME;
-    d.counts_angle = counts_angle;
-    int directions[ROOT_COUNT] = {+1, +1, -1};
-    double stop = options->end_type == CF_END_TIME ? options->end_time : INFINITY;
-    if (drive->type == CF_DRIVE_SPEED_TABLE && cf_table_last(drive->speed_table) < stop)
-        stop = cf_table_last(drive->speed_table);
-
-    cf_integrator_setup lub_setup = {
-        .n = LUB_STATES, .n_quad = QUAD_COUNT, .n_roots = ROOT_COUNT, .rhs = lub_rhs,
-        .quad_rhs = lub_quad, .roots = lub_roots, .root_directions = directions,
-        .user = &d, .rtol = options->rtol, .atol = options->atol,
-        .max_step = options->max_step};
-    /* atol is an angle tolerance; the eccentricity takes it as a fraction
-     * of the clearance, its rate as that fraction per crank radian. */
-    const double c = j->bearing.clearance, rate = fmax(fabs(omega0), 1.0);
-    const double lub_atol[LUB_STATES] = {options->atol, options->atol,
-                                         options->atol * c, options->atol * c,
-                                         options->atol * c * rate, options->atol * c * rate};
-    lub_setup.atol_vector = lub_atol;
-    cf_integrator_setup contact_setup = lub_setup;
-    contact_setup.atol_vector = NULL;
-    contact_setup.n = CONTACT_STATES;
-    contact_setup.rhs = contact_rhs;
-    contact_setup.quad_rhs = contact_quad;
-    contact_setup.roots = contact_roots;
-
-    j->film_accepted_t = sv ? sv[ST_FILM_ACCEPTED_T] : t0;
-    cf_joint_forget(j);
-    cf_integrator *in = mode == CF_MODE_LUBRICATED ? &lub : &contact;
-    if (status == CF_OK)
-        status = cf_integrator_init(in, mode == CF_MODE_LUBRICATED ? &lub_setup : &contact_setup,
-                                    t0, y, q, err);
-    if (status == CF_OK && isfinite(stop))
-        status = cf_integrator_stop_time(in, stop, err);
-    if (status == CF_OK && !sv && cf_film_has_memory(j->film)) {
-        cf_joint_sample s;   /* the film starts in its steady state */
-        status = cf_joint_eval_lubricated(j, t0, y, &s, NULL, err);
-        if (status == CF_OK)
-            status = cf_film_accept(j->film);
-        cf_joint_forget(j);
-    }
-    e.in = in;
-    if (status == CF_OK)
-        status = emit(&e, mode, t0, y, q, NAN, err);
-
-    cf_output_grid grid = {.type = options->grid_type, .step = options->grid_step,
-                           .theta0 = d.theta0, .next = sv ? (long)sv[ST_GRID_NEXT] : 1};
-    double t = t0, t_prev = t0, theta_prev = y[0], contact_since = t0;
-    int stepped = 0;
+    cf_status status = start_run(r, err);
+    double t = r->t0, t_prev = r->t0, theta_prev = r->y0[0], theta_now = r->y0[0];
+    int stepped = 0, converged = 0;
     long steps_total = 0;
 
     while (status == CF_OK) {
         stepped = 0;
-        d.failure.status = CF_OK;
-        int flag = CVode(in->cvode, t_prev + 1.0, in->y, &t, CV_ONE_STEP);
+        d->failure.status = CF_OK;
+        int flag = CVode(r->in->cvode, t_prev + 1.0, r->in->y, &t, CV_ONE_STEP);
         if (flag < 0) {
-            status = integrator_failed(&d, in, flag, t_prev, err);
+            status = integrator_failed(d, r->in, flag, t_prev, err);
             break;
         }
         stepped = 1;
         ++steps_total;
-        theta_now = NV_Ith_S(in->y, 0);
+        theta_now = NV_Ith_S(r->in->y, 0);
         int roots[ROOT_COUNT] = {0, 0, 0};
         if (flag == CV_ROOT_RETURN)
-            CVodeGetRootInfo(in->cvode, roots);
+            CVodeGetRootInfo(r->in->cvode, roots);
         int ended = roots[ROOT_END] ||
                     (flag == CV_TSTOP_RETURN && options->end_type == CF_END_TIME &&
                      t >= options->end_time * (1 - 1e-15));
         int table_ran_out = flag == CV_TSTOP_RETURN && !ended;
         int boundary = 0;      /* a revolution of a steady run, going on */
-        if (ended && steady) {
-            /* Crank speed and eccentricity where the revolution ends, the
-             * film's extremes over it. */
-            const double *yy = N_VGetArrayPointer(in->y);
-            double omega, alpha;
-            status = cf_joint_speed(j, t, yy, &omega, &alpha, err);
+        if (ended && options->end_type == CF_END_STEADY) {
+            ended = revolution_ends_run(r, t, err, &status);
             if (status != CF_OK)
                 break;
-            double eps = mode == CF_MODE_LUBRICATED
-                             ? ratio_of(j, yy)
-                             : hypot(j->contact_e[0], j->contact_e[1]) / j->bearing.clearance;
-            const double value[4] = {omega, eps, cycle.min_h, cycle.max_p};
-            const double scale[4] = {fabs(omega), 1.0, j->bearing.clearance, cycle.max_p};
-            converged = cf_steady_record(&watch, value, scale);
-            cycle.min_h = INFINITY;
-            cycle.max_p = 0.0;
-            if (!converged && watch.cycles < (long)options->revolutions) {
-                ended = 0;
-                boundary = 1;
-            }
+            converged = r->converged;
+            boundary = !ended;
         }
         int switching = roots[ROOT_MODE] != 0;
         double t_event = t;
         /* A crossing of eps_c that CVODE could not see. */
-        if (!switching && !ended && mode == CF_MODE_LUBRICATED &&
-            ratio_of(j, N_VGetArrayPointer(in->y)) > d.eps_threshold + d.eps_margin) {
-            status = locate_crossing(&d, in, t_prev, t, &t_event, err);
+        if (!switching && !ended && r->mode == CF_MODE_LUBRICATED &&
+            ratio_of(j, N_VGetArrayPointer(r->in->y)) > d->eps_threshold + d->eps_margin) {
+            status = locate_crossing(d, r->in, t_prev, t, &t_event, err);
             if (status != CF_OK)
                 break;
             switching = 1;
-            ended = 0;
         }
 
+        /* The output grid up to the step's end, or up to the switch. */
         double t_k, theta_k, theta_event = theta_now;
         if (t_event < t) {
             double yy[LUB_STATES];
-            status = cf_integrator_interpolate(in, t_event, yy, NULL, err);
+            status = cf_integrator_interpolate(r->in, t_event, yy, NULL, err);
             if (status != CF_OK)
                 break;
             theta_event = yy[0];
         }
         int due;
         while (status == CF_OK &&
-               (due = cf_output_grid_due(&grid, in, t_prev, theta_prev, t_event, theta_event,
-                                         ended, &t_k, &theta_k)) != 0) {
+               (due = cf_output_grid_due(&r->grid, r->in, t_prev, theta_prev, t_event,
+                                         theta_event, ended, &t_k, &theta_k)) != 0) {
             if (due < 0) {
-                status = cf_integrator_failure(in, -1, "locating an output angle", t, err);
+                status = cf_integrator_failure(r->in, -1, "locating an output angle", t, err);
                 break;
             }
-            status = emit_at(&e, mode, t_k, theta_k, err);
-            ++grid.next;
+            status = emit_at(&r->e, r->mode, t_k, theta_k, err);
+            ++r->grid.next;
         }
         if (status != CF_OK)
             break;
         if (ended) {
-            status = emit_at(&e, mode, t, options->end_type != CF_END_TIME ? d.theta_end : NAN,
-                             err);
+            status = emit_at(&r->e, r->mode, t,
+                             options->end_type != CF_END_TIME ? d->theta_end : NAN, err);
             break;
         }
         if (boundary)
-            d.theta_end += two_pi;
+            d->theta_end += two_pi;
         if (roots[ROOT_STOP]) {
             status = cf_error_set(err, CF_ERR_CRANK_REVERSED,
                                   "the crank stopped turning at t = %.9g s, %.6g "
                                   "revolutions into the run (use duration and time_step "
-                                  "to follow it back)", t, (theta_now - d.theta0) / two_pi);
+                                  "to follow it back)", t, (theta_now - d->theta0) / two_pi);
             break;
         }
         if (table_ran_out) {
@@ -635,142 +853,24 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
                                   "before the run's end", t);
             break;
         }
-        if (switching && !d.hybrid) {
+        if (switching && !d->hybrid) {
             status = cf_error_set(err, CF_ERR_CONTACT,
                                   "the pin reached eccentricity ratio %.4g (film %.3g%% of "
                                   "the clearance) at t = %.9g s, crank angle %.6g deg: the "
                                   "lubricated model cannot follow it into contact (use "
-                                  "[joint] model = hybrid)", d.eps_limit,
-                                  100.0 * (1.0 - d.eps_limit), t,
+                                  "[joint] model = hybrid)", d->eps_limit,
+                                  100.0 * (1.0 - d->eps_limit), t,
                                   fmod(theta_now, two_pi) * 180.0 / CF_PI);
             break;
         }
         if (switching) {
-            /* Up to 2 switches now: into contact, and straight back out if the
-             * film at e* already pushes harder than the load (an impact). */
-            double ys[LUB_STATES], qs[QUAD_COUNT];
-            status = cf_integrator_interpolate(in, t_event, ys, qs, err);
-            for (int pass = 0; status == CF_OK && pass < 2; ++pass) {
-                cf_switch_event ev;
-                double y_new[LUB_STATES], drive_work = 0.0, separation = 0.0;
-                cf_integrator_add_stats(in, &local.integrator);
-                if (mode == CF_MODE_LUBRICATED) {
-                    cf_joint_sample at_event;
-                    status = cf_joint_eval_lubricated(j, t_event, ys, &at_event, NULL, err);
-                    if (status != CF_OK)
-                        break;
-                    track_extremes(&local, &cycle, &at_event);
-                    status = to_contact(&d, t_event, ys, y_new, &drive_work, &separation, &ev,
-                                        err);
-                    if (status != CF_OK)
-                        break;
-                    qs[QUAD_DRIVE] += drive_work;
-                    e.energy_switches += ev.energy_lost;
-                    if (!contact.cvode)
-                        status = cf_integrator_init(&contact, &contact_setup, t_event, y_new,
-                                                    qs, err);
-                    else
-                        status = cf_integrator_reinit(&contact, t_event, y_new, qs, err);
-                    in = e.in = &contact;
-                    mode = CF_MODE_CONTACT;
-                    contact_since = t_event;
-                } else {
-                    status = to_lubricated(&d, t_event, ys, y_new, &ev, err);
-                    /* The pin starts on the event's own boundary: a hair of
-                     * integration noise must not count as a new crossing. */
-                    d.eps_threshold = fmax(d.eps_limit, ev.eccentricity_ratio) + d.eps_margin;
-                    if (status == CF_OK && !lub.cvode)   /* a run restarted in contact */
-                        status = cf_integrator_init(&lub, &lub_setup, t_event, y_new, qs, err);
-                    else if (status == CF_OK)
-                        status = cf_integrator_reinit(&lub, t_event, y_new, qs, err);
-                    local.time_in_contact += t_event - contact_since;
-                    in = e.in = &lub;
-                    mode = CF_MODE_LUBRICATED;
-                }
-                if (status == CF_OK && isfinite(stop))
-                    status = cf_integrator_stop_time(in, stop, err);
-                if (status != CF_OK)
-                    break;
-                ++local.switches;
-                memcpy(ys, y_new, sizeof y_new);
-                /* Chattering: too many switches within a small crank angle. */
-                int n = j->options.chatter_switches;
-                history.angles[history.count % 64] = ev.theta;
-                ++history.count;
-                int chatters = n <= 64 && history.count >= n &&
-                               ev.theta - history.angles[(history.count - n) % 64] <
-                                   j->options.chatter_angle;
-                if (chatters && j->options.chatter_stop) {
-                    double first = history.angles[(history.count - n) % 64];
-                    status = cf_error_set(
-                        err, CF_ERR_CHATTER,
-                        "the joint switched %d times within %.3g deg of crank angle "
-                        "(t = %.9g s, %.6g revolutions in): at eccentricity ratio %.4g "
-                        "the film pushes the pin off the wall with %.4g N against a "
-                        "joint load of %.4g N, yet the pin released into the film "
-                        "returns to the wall at once (its tangential motion, held by "
-                        "the contact, takes the film's load capacity away)",
-                        n, (ev.theta - first) * 180.0 / CF_PI, t_event,
-                        (ev.theta - d.theta0) / two_pi, ev.eccentricity_ratio,
-                        ev.film_push, ev.load);
-                    break;
-                }
-                if (chatters) {
-                    d.hold_until = ev.theta + j->options.chatter_angle;
-                    history.count = 0;
-                    ++local.chatter_episodes;
-                }
-                ev.chatter = chatters;
-                if (on_switch && on_switch(&ev, switch_user)) {
-                    status = cf_error_set(err, CF_STOPPED_BY_CALLER, "the switch log "
-                                          "stopped the run at t = %.9g s", t_event);
-                    break;
-                }
-                if (mode == CF_MODE_CONTACT &&
-                    (ev.theta < d.hold_until ||
-                     !(return_criterion(j, ev.film_push, ev.load, separation) > 0.0)))
-                    break;   /* the pin stays on the wall */
-                if (mode == CF_MODE_LUBRICATED)
-                    break;
-            }
-            if (status != CF_OK)
-                break;
-            t_prev = t_event;
-            theta_prev = ys[0];
+            status = switch_modes(r, t_event, &theta_prev, err);
+            t = t_prev = t_event;
             continue;
         }
-        /* Once the pin is clear of the boundary, the event is eps_c again
-         * (both functions are negative here: no crossing is made or lost). */
-        if (mode == CF_MODE_LUBRICATED && d.eps_threshold > d.eps_limit &&
-            ratio_of(j, N_VGetArrayPointer(in->y)) < d.eps_limit - d.eps_margin)
-            d.eps_threshold = d.eps_limit;
-        /* The film at the accepted state: its extremes, and for a film with
-         * memory the state the next step starts from. */
-        if (mode == CF_MODE_LUBRICATED || cf_film_has_memory(j->film)) {
-            cf_joint_sample s;
-            double push, load, separation;
-            const double *yy = N_VGetArrayPointer(in->y);
-            /* Accepting commits the film's last solve, so a film with memory
-             * must solve this very state; others may reuse the root
-             * function's evaluation. */
-            int memory = cf_film_has_memory(j->film);
-            if (mode == CF_MODE_LUBRICATED)
-                status = memory ? cf_joint_eval_lubricated(j, t, yy, &s, NULL, err)
-                                : cf_joint_eval_lubricated_cached(j, t, yy, &s, NULL, err);
-            else
-                status = cf_joint_eval_contact(j, t, yy, &s, err);
-            if (status == CF_OK && mode == CF_MODE_CONTACT)
-                status = cf_joint_contact_balance(j, t, &s, &push, &load, &separation, err);
-            if (status == CF_OK)
-                track_extremes(&local, &cycle, &s);
-            if (status == CF_OK && cf_film_has_memory(j->film)) {
-                status = cf_film_accept(j->film);
-                j->film_accepted_t = t;
-                cf_joint_forget(j);
-            }
-            if (status != CF_OK)
-                break;
-        }
+        status = accept_step(r, t, err);
+        if (status != CF_OK)
+            break;
         if (options->max_steps > 0 && steps_total >= options->max_steps) {
             status = cf_error_set(err, CF_ERR_INTEGRATOR, "gave up after max_steps = %ld "
                                   "time steps at t = %.9g s", options->max_steps, t);
@@ -778,76 +878,44 @@ cf_status cf_joint_run(cf_joint *j, const cf_run_options *options,
         }
         double fraction = options->end_type == CF_END_TIME
                               ? t / options->end_time
-                              : (theta_now - d.theta0) / (options->revolutions * two_pi);
+                              : (theta_now - d->theta0) / (options->revolutions * two_pi);
         if (monitor && monitor(fraction, t, theta_now, monitor_user)) {
             status = cf_error_set(err, CF_INTERRUPTED, "interrupted at t = %.9g s, %.6g "
                                   "revolutions into the run", t,
-                                  (theta_now - d.theta0) / two_pi);
+                                  (theta_now - d->theta0) / two_pi);
             break;
         }
         t_prev = t;
         theta_prev = theta_now;
     }
 
-    if (status != CF_OK && status != CF_STOPPED_BY_CALLER && stepped && e.last_t < t)
-        (void)emit_at(&e, mode, t, NAN, NULL);
-    if (mode == CF_MODE_CONTACT)
-        local.time_in_contact += (stepped ? t : t_prev) - contact_since;
+    double t_end = stepped ? t : t_prev;
+    if (status != CF_OK && status != CF_STOPPED_BY_CALLER && stepped && r->e.last_t < t)
+        (void)emit_at(&r->e, r->mode, t, NAN, NULL);
+    if (r->mode == CF_MODE_CONTACT)
+        r->local.time_in_contact += t_end - r->contact_since;
     if (end) {
-        end->t = stepped ? t : t_prev;
+        end->t = t_end;
         end->theta = stepped ? theta_now : theta_prev;
-        end->revolutions = (end->theta - d.theta0) / two_pi;
+        end->revolutions = (end->theta - d->theta0) / two_pi;
         end->converged = converged;
-        end->speed_change = watch.change[0];
-        end->eccentricity_change = watch.change[1];
-        end->film_change = watch.change[2];
-        end->pressure_change = watch.change[3];
+        end->speed_change = r->watch.change[0];
+        end->eccentricity_change = r->watch.change[1];
+        end->film_change = r->watch.change[2];
+        end->pressure_change = r->watch.change[3];
     }
-    /* The state reached, to continue from. */
-    size_t memory = cf_film_memory_size(j->film);
-    cf_run_state *final = cf_run_state_new(CF_STATE_JOINT, memory);
-    if (final) {
-        double *v = final->values, y_end[LUB_STATES], q_end[QUAD_COUNT];
-        double t_end = stepped ? t : t_prev;
-        memcpy(y_end, y, sizeof y_end);
-        memcpy(q_end, q, sizeof q_end);
-        if (in->cvode && t_end > t0 &&
-            cf_integrator_interpolate(in, t_end, y_end, q_end, NULL) != CF_OK)
-            t_end = t0;
-        if (mode == CF_MODE_CONTACT)
-            for (int i = CONTACT_STATES; i < LUB_STATES; ++i)
-                y_end[i] = 0.0;
-        v[ST_T] = t_end;
-        v[ST_THETA0] = d.theta0;
-        v[ST_MODE] = (double)mode;
-        memcpy(v + ST_Y, y_end, sizeof y_end);
-        v[ST_CONTACT_E] = j->contact_e[0];
-        v[ST_CONTACT_E + 1] = j->contact_e[1];
-        memcpy(v + ST_WORK, q_end, sizeof q_end);
-        v[ST_ENERGY_SWITCHES] = e.energy_switches;
-        v[ST_FILM_ACCEPTED_T] = j->film_accepted_t;
-        v[ST_HOLD_UNTIL] = d.hold_until;
-        v[ST_EPS_THRESHOLD] = d.eps_threshold;
-        v[ST_THETA_END] = d.theta_end;
-        v[ST_STEADY_CYCLES] = (double)watch.cycles;
-        memcpy(v + ST_STEADY_PREVIOUS, watch.previous, sizeof watch.previous);
-        v[ST_CYCLE_MIN_H] = isfinite(cycle.min_h) ? cycle.min_h : 1e300;
-        v[ST_CYCLE_MAX_P] = cycle.max_p;
-        v[ST_GRID_NEXT] = (double)grid.next;
-        cf_film_memory_get(j->film, v + ST_FIXED);
-        cf_run_state_free(j->final);
-        j->final = final;
-    }
-    cf_integrator_add_stats(&lub, &local.integrator);
-    cf_integrator_add_stats(&contact, &local.integrator);
-    local.integrator.samples = e.samples;
-    local.integrator.wall_seconds = cf_wall_clock() - wall0;
-    local.film_solves = cf_film_solve_count(j->film);
-    if (!isfinite(local.min_film_thickness))   /* never lubricated: say so with 0 */
-        local.min_film_thickness = 0.0;
+    keep_final_state(r, t_end);
+    /* The mode we leave at each switch was counted there; count the last. */
+    cf_integrator_add_stats(r->in, &r->local.integrator);
+    r->local.integrator.samples = r->e.samples;
+    r->local.integrator.wall_seconds = cf_wall_clock() - wall0;
+    r->local.film_solves = cf_film_solve_count(j->film);
+    if (!isfinite(r->local.min_film_thickness))   /* never lubricated: say so with 0 */
+        r->local.min_film_thickness = 0.0;
     if (stats)
-        *stats = local;
-    cf_integrator_free(&lub);
-    cf_integrator_free(&contact);
+        *stats = r->local;
+    cf_integrator_free(&r->lub);
+    cf_integrator_free(&r->contact);
+    free(r);
     return status;
 }
