@@ -85,7 +85,8 @@ typedef enum {
     K_DRIVE_TORQUE, K_DRIVE_GAIN, K_DRIVE_SYNCHRONOUS_SPEED,
     K_LOAD_TYPE, K_LOAD_FORCE, K_LOAD_TABLE, K_LOAD_PISTON_DIAMETER, K_LOAD_PISTON_AREA,
     K_LOAD_BACK_PRESSURE,
-    K_REVOLUTIONS, K_DURATION, K_RTOL, K_ATOL, K_MAX_STEP, K_MAX_STEPS,
+    K_UNTIL, K_REVOLUTIONS, K_DURATION, K_MAX_REVOLUTIONS, K_STEADY_TOLERANCE,
+    K_RTOL, K_ATOL, K_MAX_STEP, K_MAX_STEPS,
     K_ANGLE_STEP, K_TIME_STEP, K_FIELDS, K_SNAPSHOTS,
     K_JOINT_MODEL, K_CRITICAL_ECCENTRICITY, K_INITIAL_ECCENTRICITY_X, K_INITIAL_ECCENTRICITY_Y,
     K_CHATTER_SWITCHES, K_CHATTER_ANGLE, K_CHATTER_STOP,
@@ -144,9 +145,14 @@ static const cf_key_spec cf_keys[K_COUNT] = {
     [K_LOAD_PISTON_AREA] = {CF_SEC_LOAD, "piston_area", CF_KIND_NUMBER, "m2", CF_RANGE_POSITIVE, "area"},
     [K_LOAD_BACK_PRESSURE] = {CF_SEC_LOAD, "back_pressure", CF_KIND_NUMBER, "Pa", CF_RANGE_NONNEGATIVE,
                               "absolute pressure"},
+    [K_UNTIL] = {CF_SEC_SIMULATION, "until", CF_KIND_CHOICE, NULL, CF_RANGE_ANY, "end of the run"},
     [K_REVOLUTIONS] = {CF_SEC_SIMULATION, "revolutions", CF_KIND_NUMBER, "1", CF_RANGE_POSITIVE,
                        "number of revolutions"},
     [K_DURATION] = {CF_SEC_SIMULATION, "duration", CF_KIND_NUMBER, "s", CF_RANGE_POSITIVE, "time"},
+    [K_MAX_REVOLUTIONS] = {CF_SEC_SIMULATION, "max_revolutions", CF_KIND_INTEGER, "1", CF_RANGE_POSITIVE,
+                           "whole number of revolutions"},
+    [K_STEADY_TOLERANCE] = {CF_SEC_SIMULATION, "steady_tolerance", CF_KIND_NUMBER, "1", CF_RANGE_POSITIVE,
+                            "relative tolerance"},
     [K_RTOL] = {CF_SEC_SIMULATION, "rtol", CF_KIND_NUMBER, "1", CF_RANGE_POSITIVE, "relative tolerance"},
     [K_ATOL] = {CF_SEC_SIMULATION, "atol", CF_KIND_NUMBER, "1", CF_RANGE_POSITIVE, "absolute tolerance"},
     [K_MAX_STEP] = {CF_SEC_SIMULATION, "max_step", CF_KIND_NUMBER, "s", CF_RANGE_NONNEGATIVE,
@@ -196,6 +202,9 @@ static const char *const cf_joint_models[] = {"ideal", "lubricated", "hybrid"};
 /* [film] cavitation, in cf_cavitation's order (cf_cavitation_name). */
 static const char *const cf_cavitations[] = {"gumbel", "reynolds", "jfo"};
 static const char *const cf_yes_no[] = {"no", "yes"};
+/* [simulation] until, in the order of cf_until below. */
+static const char *const cf_untils[] = {"revolutions", "duration", "steady"};
+enum { CF_UNTIL_REVOLUTIONS, CF_UNTIL_DURATION, CF_UNTIL_STEADY };
 #define CF_COUNT_OF(a) (sizeof(a) / sizeof((a)[0]))
 
 /* The words a CF_KIND_CHOICE key takes. */
@@ -206,6 +215,7 @@ static const char *const *cf_choices(cf_key_id key, size_t *count)
     case K_LOAD_TYPE: *count = CF_NLOAD_TYPES; return cf_load_types;
     case K_JOINT_MODEL: *count = CF_COUNT_OF(cf_joint_models); return cf_joint_models;
     case K_FILM_CAVITATION: *count = CF_COUNT_OF(cf_cavitations); return cf_cavitations;
+    case K_UNTIL: *count = CF_COUNT_OF(cf_untils); return cf_untils;
     case K_FIELDS:
     case K_CHATTER_STOP: *count = CF_COUNT_OF(cf_yes_no); return cf_yes_no;
     default: *count = 0; return NULL;
@@ -933,14 +943,49 @@ static cf_status cf_resolve_run(cf_resolver *r)
     cf_status status;
 
     cf_run_options_default(o);
-    /* Every field set here, to the documented defaults (docs/config.md). */
-    if (cf_has(r, K_REVOLUTIONS) && cf_has(r, K_DURATION)) {
+    /* Every field set here, to the documented defaults (docs/config.md).
+     * until is implied by revolutions or duration; a key of another end
+     * has no effect, so it is an error. */
+    int until = cf_has(r, K_UNTIL) ? r->p->entries[K_UNTIL].choice
+                : cf_has(r, K_DURATION) ? CF_UNTIL_DURATION
+                                        : CF_UNTIL_REVOLUTIONS;
+    const char *until_text = cf_untils[until];
+    static const cf_key_id end_keys[] = {K_REVOLUTIONS, K_DURATION, K_MAX_REVOLUTIONS, K_STEADY_TOLERANCE};
+    for (size_t k = 0; k < CF_COUNT_OF(end_keys); ++k) {
+        cf_key_id key = end_keys[k];
+        /* Without until, revolutions and duration together are the error
+         * below ("not both"). */
+        int uses = until == CF_UNTIL_STEADY ? key == K_MAX_REVOLUTIONS || key == K_STEADY_TOLERANCE
+                   : !cf_has(r, K_UNTIL) ? key == K_REVOLUTIONS || key == K_DURATION
+                   : until == CF_UNTIL_DURATION ? key == K_DURATION
+                                                : key == K_REVOLUTIONS;
+        if (cf_has(r, key) && !uses)
+            return cf_key_error(r->err, r->p->path, &r->p->entries[key], key, CF_ERR_CONFIG,
+                                "key '%s' has no effect with until = %s%s", cf_keys[key].name, until_text,
+                                key == K_MAX_REVOLUTIONS || key == K_STEADY_TOLERANCE
+                                    ? " (it is a key of until = steady)"
+                                    : until == CF_UNTIL_STEADY ? " (give max_revolutions instead)" : "");
+    }
+    if (until == CF_UNTIL_STEADY) {
+        o->end_type = CF_END_STEADY;
+        o->end_time = 0.0;
+        o->revolutions = cf_has(r, K_MAX_REVOLUTIONS) ? cf_num(r, K_MAX_REVOLUTIONS) : 50.0;
+        o->steady_tolerance = cf_has(r, K_STEADY_TOLERANCE) ? cf_num(r, K_STEADY_TOLERANCE) : 1e-4;
+        if (!(o->revolutions >= 2.0))
+            return cf_key_error(r->err, r->p->path, &r->p->entries[K_MAX_REVOLUTIONS], K_MAX_REVOLUTIONS,
+                                CF_ERR_CONFIG,
+                                "expected at least 2 (the steady state is judged from cycle to cycle)");
+        if (!(o->steady_tolerance < 1.0))
+            return cf_key_error(r->err, r->p->path, &r->p->entries[K_STEADY_TOLERANCE], K_STEADY_TOLERANCE,
+                                CF_ERR_CONFIG, "expected a relative tolerance below 1");
+    } else if (cf_has(r, K_REVOLUTIONS) && cf_has(r, K_DURATION)) {
         cf_key_id later = r->p->entries[K_REVOLUTIONS].line > r->p->entries[K_DURATION].line ? K_REVOLUTIONS
                                                                                              : K_DURATION;
         return cf_key_error(r->err, r->p->path, &r->p->entries[later], later, CF_ERR_CONFIG,
                             "give revolutions or duration, not both");
-    }
-    if (cf_has(r, K_DURATION)) {
+    } else if (until == CF_UNTIL_DURATION) {
+        if ((status = cf_require(r, K_DURATION, " (needed with until = duration)")) != CF_OK)
+            return status;
         o->end_type = CF_END_TIME;
         o->end_time = cf_num(r, K_DURATION);
         o->revolutions = 0.0;
@@ -1076,13 +1121,15 @@ static cf_status cf_resolve_drive(cf_resolver *r)
                                 "%s: the table ends at t = %.9g s, before the run does ([simulation] "
                                 "duration = %.9g s)",
                                 r->c->speed_table.path, cf_table_last(t), o->end_time);
-        if (o->end_type == CF_END_REVOLUTIONS) {
+        if (o->end_type != CF_END_TIME) {   /* steady: to max_revolutions */
             double turns = cf_table_integral(t, 0.0, cf_table_last(t)) / CF_TWO_PI;
             if (turns < o->revolutions)
                 return cf_key_error(r->err, r->p->path, e, K_DRIVE_TABLE, CF_ERR_TABLE,
                                     "%s: by its last time, %.9g s, the table turns the crank %.9g "
-                                    "revolutions, fewer than the run needs ([simulation] revolutions = %.9g)",
-                                    r->c->speed_table.path, cf_table_last(t), turns, o->revolutions);
+                                    "revolutions, fewer than the run needs ([simulation] %s = %.9g)",
+                                    r->c->speed_table.path, cf_table_last(t), turns,
+                                    o->end_type == CF_END_STEADY ? "max_revolutions" : "revolutions",
+                                    o->revolutions);
         }
         break;
     }
@@ -1108,7 +1155,7 @@ static cf_status cf_resolve_drive(cf_resolver *r)
 
     /* A run that ends after revolutions or samples on a crank-angle grid
      * counts angle forward (ideal.h), so the crank must start forward. */
-    if (o->end_type == CF_END_REVOLUTIONS || o->grid_type == CF_GRID_ANGLE) {
+    if (o->end_type != CF_END_TIME || o->grid_type == CF_GRID_ANGLE) {
         cf_key_id key = d->type == CF_DRIVE_SPEED ? K_DRIVE_SPEED
                         : d->type == CF_DRIVE_SPEED_TABLE ? K_DRIVE_TABLE
                                                           : K_DRIVE_INITIAL_SPEED;
@@ -2193,10 +2240,14 @@ static cf_status cf_write_case(FILE *f, const void *what, cf_error *err)
     }
 
     fprintf(f, "\n[simulation]\n");
-    if (o->end_type == CF_END_TIME)
+    if (o->end_type == CF_END_STEADY) {
+        fprintf(f, "until = steady\nmax_revolutions = %ld\n", (long)o->revolutions);
+        cf_put(f, "steady_tolerance", o->steady_tolerance, NULL);
+    } else if (o->end_type == CF_END_TIME) {
         cf_put(f, "duration", o->end_time, "s");
-    else
+    } else {
         cf_put(f, "revolutions", o->revolutions, NULL);
+    }
     cf_put(f, "rtol", o->rtol, NULL);
     cf_put(f, "atol", o->atol, NULL);
     cf_put(f, "max_step", o->max_step, "s");

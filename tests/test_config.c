@@ -629,6 +629,7 @@ static void compare_cases(const cf_case *a, const cf_case *b)
     CHECK(a->run.end_type == b->run.end_type);
     SAME(run.end_time);
     SAME(run.revolutions);
+    SAME(run.steady_tolerance);
     CHECK(a->run.grid_type == b->run.grid_type);
     SAME(run.grid_step);
     SAME(run.rtol);
@@ -836,6 +837,68 @@ static void resolved_round_trips(void)
     }
 }
 
+/* [simulation] until: one test per class of error (BASE ends on line 16,
+ * so [simulation] is line 17), the defaults, and the resolved case's
+ * round trip of a steady-state run. */
+static void simulation_until(void)
+{
+    cf_case *c;
+    /* revolutions or duration with until = steady has no effect. */
+    EXPECT_ERROR(BASE "[simulation]\nuntil = steady\nrevolutions = 3\n", CF_ERR_CONFIG, 19,
+                 "[simulation] revolutions = '3'", "has no effect with until = steady (give max_revolutions");
+    EXPECT_ERROR(BASE "[simulation]\nduration = 1 s\nuntil = steady\n", CF_ERR_CONFIG, 18,
+                 "[simulation] duration = '1 s'", "has no effect with until = steady");
+    /* The steady-state keys without it. */
+    EXPECT_ERROR(BASE "[simulation]\nrevolutions = 3\nmax_revolutions = 10\n", CF_ERR_CONFIG, 19,
+                 "[simulation] max_revolutions = '10'", "has no effect with until = revolutions (it is a key of "
+                 "until = steady)");
+    EXPECT_ERROR(BASE "[simulation]\nuntil = duration\nduration = 1 s\nsteady_tolerance = 1e-3\n", CF_ERR_CONFIG,
+                 20, "[simulation] steady_tolerance = '1e-3'", "has no effect with until = duration");
+    /* until and the key it does not take. */
+    EXPECT_ERROR(BASE "[simulation]\nuntil = revolutions\nduration = 1 s\n", CF_ERR_CONFIG, 19,
+                 "[simulation] duration = '1 s'", "has no effect with until = revolutions");
+    EXPECT_ERROR(BASE "[simulation]\nuntil = duration\n", CF_ERR_CONFIG, 17,
+                 "[simulation] missing required key 'duration'", "needed with until = duration");
+    /* Ranges and words. */
+    EXPECT_ERROR(BASE "[simulation]\nuntil = steady\nmax_revolutions = 1\n", CF_ERR_CONFIG, 19,
+                 "[simulation] max_revolutions = '1'", "at least 2");
+    EXPECT_ERROR(BASE "[simulation]\nuntil = steady\nmax_revolutions = 2.5\n", CF_ERR_CONFIG, 19,
+                 "[simulation] max_revolutions = '2.5'", NULL);
+    EXPECT_ERROR(BASE "[simulation]\nuntil = steady\nsteady_tolerance = 1\n", CF_ERR_CONFIG, 19,
+                 "[simulation] steady_tolerance = '1'", "below 1");
+    EXPECT_ERROR(BASE "[simulation]\nuntil = steady\nsteady_tolerance = 0\n", CF_ERR_CONFIG, 19,
+                 "[simulation] steady_tolerance = '0'", NULL);
+    EXPECT_ERROR(BASE "[simulation]\nuntil = periodic\n", CF_ERR_CONFIG, 18, "[simulation] until = 'periodic'",
+                 "expected revolutions, duration or steady");
+
+    /* The defaults; until = revolutions and until = duration as written. */
+    write_file("steady.ini", BASE "[simulation]\nuntil = steady\n");
+    if ((c = load_ok(fixture_path("steady.ini")))) {
+        CHECK(c->run.end_type == CF_END_STEADY && c->run.revolutions == 50.0);
+        CHECK(c->run.steady_tolerance == 1e-4);
+        round_trip(c, "resolved-steady-default");
+        cf_case_free(c);
+    }
+    write_file("until-rev.ini", BASE "[simulation]\nuntil = revolutions\nrevolutions = 2.5\n");
+    if ((c = load_ok(fixture_path("until-rev.ini")))) {
+        CHECK(c->run.end_type == CF_END_REVOLUTIONS && c->run.revolutions == 2.5);
+        cf_case_free(c);
+    }
+    write_file("until-dur.ini", BASE "[simulation]\nuntil = duration\nduration = 30 ms\n");
+    if ((c = load_ok(fixture_path("until-dur.ini")))) {
+        CHECK(c->run.end_type == CF_END_TIME && c->run.end_time == 0.03);
+        cf_case_free(c);
+    }
+    write_file("steady-joint.ini", HYBRID "[simulation]\nuntil = steady\nmax_revolutions = 12\n"
+                                          "steady_tolerance = 3.3e-5\n");
+    if ((c = load_ok(fixture_path("steady-joint.ini")))) {
+        CHECK(c->run.end_type == CF_END_STEADY && c->run.revolutions == 12.0);
+        CHECK(c->run.steady_tolerance == 3.3e-5);
+        round_trip(c, "resolved-steady");
+        cf_case_free(c);
+    }
+}
+
 /* Comments, blanks, indentation, ':' separators and a byte order mark. */
 static void syntax_tolerance(void)
 {
@@ -913,6 +976,7 @@ int main(void)
     reference_case_a();
     reference_case_b();
     resolved_round_trips();
+    simulation_until();
     syntax_tolerance();
 
     cf_units_free(units);
