@@ -187,8 +187,9 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
     const int steady = options->end_type == CF_END_STEADY;
     /* A steady-state run stops at revolution boundaries: the end root marks
      * each one and moves on if the run goes on. */
-    run.theta_end = sv ? sv[ST_THETA_END]
-                       : theta0 + (steady ? 1.0 : options->revolutions) * two_pi;
+    run.theta_end = theta0 + (steady ? 1.0 : options->revolutions) * two_pi;
+    if (sv && status == CF_OK)   /* these options' end, so that a run can be extended */
+        status = cf_run_state_continued_end(sv, options, &run.theta_end, err);
     cf_steady_watch watch;
     cf_steady_init(&watch, 1, options->steady_tolerance);
     if (sv) {
@@ -198,6 +199,8 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
     int converged = 0;
     cf_output_grid grid = {.type = options->grid_type, .step = options->grid_step,
                            .theta0 = theta0, .next = sv ? (long)sv[ST_GRID_NEXT] : 1};
+    if (sv)
+        cf_output_grid_start_at(&grid, t0, y0[0]);
 
     /* An angle grid or an end after revolutions counts crank angle forward. */
     int counts_angle = options->end_type != CF_END_TIME ||
@@ -263,7 +266,8 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
                 cf_ideal_prescribed(model, t, &theta_p, &omega, &alpha, NULL);
             const double value[1] = {omega}, scale[1] = {fabs(omega)};
             converged = cf_steady_record(&watch, value, scale);
-            long done = watch.cycles;
+            /* max_revolutions counts from the start, also across a restart. */
+            long done = lround((run.theta_end - theta0) / two_pi);
             if (!converged && done < (long)options->revolutions) {
                 ended = 0;
                 boundary = 1;

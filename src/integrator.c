@@ -259,3 +259,14 @@ int cf_output_grid_due(cf_output_grid *g, cf_integrator *in, double t_prev,
     return time_of_angle(in, t_prev, t_cur, theta_prev - target, theta_cur - target,
                          target, t_k) == 0 ? 1 : -1;
 }
+
+void cf_output_grid_start_at(cf_output_grid *g, double t, double theta)
+{
+    const double eps = 1e-9;
+    if (g->type == CF_GRID_TIME)
+        while ((double)g->next * g->step <= t + eps * g->step)
+            ++g->next;
+    else
+        while (g->theta0 + (double)g->next * g->step <= theta + eps * g->step)
+            ++g->next;
+}

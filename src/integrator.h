@@ -78,4 +78,9 @@ int cf_output_grid_due(cf_output_grid *grid, cf_integrator *in, double t_prev,
                        double theta_prev, double t_cur, double theta_cur, int final,
                        double *t_k, double *theta_k);
 
+/* A continued run's first sample is the saved state: grid points at it or
+ * before it (within the end allowance of 1e-9 steps) were the saved run's
+ * samples, or its end sample, and are not emitted again. */
+void cf_output_grid_start_at(cf_output_grid *grid, double t, double theta);
+
 #endif

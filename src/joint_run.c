@@ -484,8 +484,9 @@ static cf_status start_run(run *r, cf_error *err)
     d->theta0 = sv ? sv[ST_THETA0] : y[0];
     /* A steady-state run stops at revolution boundaries: the end root marks
      * each one and moves on while the run goes on. */
-    d->theta_end = sv ? sv[ST_THETA_END]
-                      : y[0] + (o->end_type == CF_END_STEADY ? 1.0 : o->revolutions) * two_pi;
+    d->theta_end = y[0] + (o->end_type == CF_END_STEADY ? 1.0 : o->revolutions) * two_pi;
+    if (sv && status == CF_OK)   /* these options' end, so that a run can be extended */
+        status = cf_run_state_continued_end(sv, o, &d->theta_end, err);
     d->counts_angle = o->end_type != CF_END_TIME || o->grid_type == CF_GRID_ANGLE;
     d->ends_by_angle = o->end_type != CF_END_TIME;
     if (status == CF_OK && d->counts_angle && !(omega0 > 0.0))
@@ -541,6 +542,8 @@ static cf_status start_run(run *r, cf_error *err)
     }
     r->grid = (cf_output_grid){.type = o->grid_type, .step = o->grid_step,
                                .theta0 = d->theta0, .next = sv ? (long)sv[ST_GRID_NEXT] : 1};
+    if (sv)
+        cf_output_grid_start_at(&r->grid, r->t0, y[0]);
     if (status == CF_OK)
         status = emit(&r->e, r->mode, r->t0, y, q, NAN, err);
     return status;
@@ -564,7 +567,9 @@ static int revolution_ends_run(run *r, double t, cf_error *err, cf_status *statu
     r->converged = cf_steady_record(&r->watch, value, scale);
     r->cycle.min_h = INFINITY;
     r->cycle.max_p = 0.0;
-    return r->converged || r->watch.cycles >= (long)r->options->revolutions;
+    /* max_revolutions counts from the start, also across a restart. */
+    long done = lround((r->d.theta_end - r->d.theta0) / (2.0 * CF_PI));
+    return r->converged || done >= (long)r->options->revolutions;
 }
 
 /* Chattering: this switch completes too many within a small crank angle.

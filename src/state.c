@@ -76,3 +76,30 @@ cf_status cf_run_state_from_values(const double *v, size_t n, cf_run_state **sta
     *state = s;
     return CF_OK;
 }
+
+cf_status cf_run_state_continued_end(const double *sv, const cf_run_options *options,
+                                     double *theta_end, cf_error *err)
+{
+    const double two_pi = 2.0 * CF_PI;
+    const double theta0 = sv[ST_THETA0], theta = sv[ST_Y], done = (theta - theta0) / two_pi;
+    *theta_end = sv[ST_THETA_END];
+    switch (options->end_type) {
+    case CF_END_REVOLUTIONS:
+        *theta_end = theta0 + options->revolutions * two_pi;
+        if (theta >= *theta_end - 1e-12 * (1.0 + fabs(*theta_end)))
+            return cf_error_set(err, CF_ERR_INVALID, "the saved run has turned %.9g revolutions, "
+                                "already the %.9g this run goes to: nothing to continue", done,
+                                options->revolutions);
+        return CF_OK;
+    case CF_END_STEADY:
+        *theta_end = theta0 + two_pi * (floor(done + 1e-9) + 1.0);
+        return CF_OK;
+    case CF_END_TIME:
+    default:
+        if (sv[ST_T] >= options->end_time * (1 - 1e-15))
+            return cf_error_set(err, CF_ERR_INVALID, "the saved run stopped at t = %.9g s, "
+                                "already the %.9g s this run goes to: nothing to continue",
+                                sv[ST_T], options->end_time);
+        return CF_OK;
+    }
+}

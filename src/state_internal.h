@@ -7,6 +7,7 @@
 #ifndef CRANKFILM_STATE_INTERNAL_H
 #define CRANKFILM_STATE_INTERNAL_H
 
+#include "crankfilm/ideal.h"   /* cf_run_options */
 #include "crankfilm/state.h"
 
 #define CF_STATE_MAGIC 4.2039e7       /* "crankfilm state", a number no field takes */
@@ -39,5 +40,15 @@ struct cf_run_state {
 
 /* A zeroed state of the given kind with room for `film` memory values. */
 cf_run_state *cf_run_state_new(cf_state_kind kind, size_t film);
+
+/* Where a run continued from the saved values sv ends by angle: with
+ * CF_END_REVOLUTIONS theta(0) + revolutions 2 pi of these options (not the
+ * saved run's, so that a run can be extended), with CF_END_STEADY the next
+ * revolution boundary after the saved angle (the saved run may have ended
+ * on one).  Fails, CF_ERR_INVALID, if the saved state is already at or past
+ * the end (revolutions, or duration for CF_END_TIME, whose *theta_end is
+ * the saved value). */
+cf_status cf_run_state_continued_end(const double *sv, const cf_run_options *options,
+                                     double *theta_end, cf_error *err);
 
 #endif

@@ -191,6 +191,59 @@ static void joint_restart(void)
     cf_joint_free(j);
 }
 
+/* A run extended: the state of a completed 2-revolution run, continued
+ * with revolutions = 4, gives the 4-revolution run; continued with
+ * revolutions = 2 there is nothing to do, which is an error; a steady run
+ * continued from it goes on to the next revolution boundary. */
+static void extend_run(void)
+{
+    cf_mechanism m;
+    cf_mechanism_case_a(&m);
+    m.flywheel_inertia = 2e-3;
+    cf_drive motor = {.type = CF_DRIVE_MOTOR, .motor_gain = 0.05,
+                      .synchronous_speed = 3000 * rpm, .initial_speed = 2000 * rpm};
+    cf_load load = {.type = CF_LOAD_CONSTANT, .force = -20.0};
+    cf_ideal *model;
+    cf_error err;
+    cf_run_end end;
+    CHECK(cf_ideal_create(&m, &motor, &load, &model, &err) == CF_OK);
+    cf_run_options o;
+    cf_run_options_default(&o);
+    o.rtol = 1e-10;
+    o.revolutions = 4;
+    static record whole, first, rest;
+    CHECK(cf_ideal_run(model, &o, keep_ideal, &whole, NULL, NULL, NULL, NULL, &err) == CF_OK);
+    o.revolutions = 2;
+    CHECK(cf_ideal_run(model, &o, keep_ideal, &first, NULL, NULL, NULL, NULL, &err) == CF_OK);
+    cf_run_state *state = cf_ideal_final_state(model);
+    CHECK(state != NULL && cf_ideal_set_start(model, state, &err) == CF_OK);
+    /* The same end again: nothing to continue. */
+    CHECK(cf_ideal_run(model, &o, NULL, NULL, NULL, NULL, NULL, NULL, &err) == CF_ERR_INVALID);
+    CHECK_CONTAINS(err.message, "nothing to continue");
+    o.revolutions = 4;
+    CHECK(cf_ideal_run(model, &o, keep_ideal, &rest, NULL, NULL, NULL, &end, &err) == CF_OK);
+    CHECK_NEAR(end.revolutions, 4.0, 1e-9);
+    if (whole.n != first.n + rest.n - 1)
+        printf("samples: whole %ld, first %ld, rest %ld; rest starts %.17g %.17g\n", whole.n, first.n, rest.n, rest.theta[0], rest.theta[1]);
+    CHECK(whole.n == first.n + rest.n - 1);   /* the boundary sample is in both */
+    double w_omega, w_e, w_theta;
+    compare(&whole, &first, &rest, &w_omega, &w_e, &w_theta);
+    printf("ideal run extended from 2 to 4 revolutions: speed within %.2g\n", w_omega);
+    CHECK(w_omega <= 1e-7);
+    /* until = steady from it: the next boundary is 3 revolutions. */
+    o.end_type = CF_END_STEADY;
+    o.revolutions = 3;
+    CHECK(cf_ideal_set_start(model, state, &err) == CF_OK);
+    CHECK(cf_ideal_run(model, &o, NULL, NULL, NULL, NULL, NULL, &end, &err) == CF_OK);
+    CHECK_NEAR(end.revolutions, 3.0, 1e-9);
+    /* A time end already passed. */
+    o.end_type = CF_END_TIME;
+    o.end_time = 1e-3;
+    CHECK(cf_ideal_run(model, &o, NULL, NULL, NULL, NULL, NULL, NULL, &err) == CF_ERR_INVALID);
+    cf_run_state_free(state);
+    cf_ideal_free(model);
+}
+
 static void bad_flat_forms(void)
 {
     double junk[40] = {0};
@@ -205,6 +258,7 @@ int main(void)
 {
     ideal_restart();
     joint_restart();
+    extend_run();
     bad_flat_forms();
     return check_finish("test_restart");
 }
