@@ -124,9 +124,12 @@ static cf_status parse_range(const cf_units *units, const char *text, const char
         status = cf_error_set(err, CF_ERR_NOMEM, "out of memory for %zu values", n);
         goto done;
     }
+    /* Logarithmic steps in decades: 1e-3..1:log:4 gives 0.01 and 0.1 to the
+     * last bit, as a pow(b / a, t) would not. */
+    double la = logarithmic ? log10(a) : 0.0, lb = logarithmic ? log10(b) : 0.0;
     for (size_t k = 0; k < n; ++k) {
         double t = (double)k / (double)(n - 1);
-        v[k] = logarithmic ? a * pow(b / a, t) : a + (b - a) * t;
+        v[k] = logarithmic ? pow(10.0, la + (lb - la) * t) : a + (b - a) * t;
     }
     /* The ends as written, not as rounded by the formula. */
     v[0] = a;
