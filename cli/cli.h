@@ -69,4 +69,16 @@ int cli_run_joint(const char *case_path, const char *dir, const cf_case *c, int 
 /* `crankfilm plot DIR`: returns an exit code. */
 int cli_plot(const char *directory, int quiet);
 
+/* Runs `gnuplot script` in folder (plot.c): gnuplot's exit status, 127 if
+ * it could not be started, 126 if the folder cannot be entered, -1 if fork
+ * or wait failed. */
+int cli_run_gnuplot(const char *folder, const char *script);
+
+/* ----------------------------------------------------------------- sweep */
+
+/* If the command line's command is `sweep` (or `help sweep`), runs it
+ * (cli/sweep.c), sets *handled and returns its exit code; else returns 0
+ * with *handled = 0. */
+int cli_sweep_command(int argc, char **argv, int *handled);
+
 #endif

@@ -69,6 +69,9 @@ static const char usage_main[] =
     "  bearing [FILE.ini]      steady bearing design chart (CSV), or the\n"
     "                          eccentricity for a load (see bearing --help)\n"
     "  film                    one film state, solved and printed as JSON\n"
+    "  sweep CASE.ini --vary SECTION.KEY=VALUES ...\n"
+    "                          run a grid of cases in parallel, one table\n"
+    "                          (see sweep --help)\n"
     "\n"
     "options:\n"
     "  -h, --help       show help (after a command: that command's help)\n"
@@ -546,6 +549,10 @@ int main(int argc, char **argv)
     int film_code = cli_film_commands(argc, argv, &handled);
     if (handled)
         return film_code;
+    /* So does sweep (cli/sweep.c). */
+    int sweep_code = cli_sweep_command(argc, argv, &handled);
+    if (handled)
+        return sweep_code;
 
     cli_args a;
     if (parse_args(argc, argv, &a) != 0)

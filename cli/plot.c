@@ -318,7 +318,7 @@ static int check_header(const char *csv_path)
 
 /* Runs `gnuplot script` in `folder`.  Returns gnuplot's exit status, 127 if
  * it could not be started, -1 if fork or wait failed. */
-static int run_gnuplot(const char *folder, const char *script)
+int cli_run_gnuplot(const char *folder, const char *script)
 {
     fflush(stdout);
     fflush(stderr);
@@ -529,7 +529,7 @@ static int write_snapshots_script(const char *directory, const char *plots, int 
 /* Runs one script; returns 0, 1 (gnuplot failed) or 127 (no gnuplot). */
 static int plot_one(const char *plots, const char *script, const char *png, int quiet)
 {
-    int rc = run_gnuplot(plots, script);
+    int rc = cli_run_gnuplot(plots, script);
     if (rc == 127) {
         fprintf(stderr,
                 "crankfilm: gnuplot not found; the scripts are in %s/ "
