@@ -345,12 +345,24 @@ void cf_ideal_summary_init(cf_ideal_summary *summary)
     summary->kinetic_max = NAN;
 }
 
+void cf_ideal_summary_set_origin(cf_ideal_summary *summary, double theta0)
+{
+    summary->acc.has_origin = 1;
+    summary->acc.origin = theta0;
+}
+
 /* Index of the revolution the crank is in.  The small allowance puts a
  * sample that lands a rounding error short of a boundary (as every sample
  * of an angle grid does) into the revolution it closes. */
 static long revolution_of(double theta, double theta0)
 {
     return (long)floor((theta - theta0) / (2 * CF_PI) + 1e-9);
+}
+
+int cf_revolution_entered_part_way(double theta, double theta0)
+{
+    double turns = (theta - theta0) / (2 * CF_PI);
+    return fabs(turns - floor(turns + 1e-9)) > 1e-9;
 }
 
 void cf_ideal_summary_add(cf_ideal_summary *summary, const cf_ideal_sample *s)
@@ -362,13 +374,14 @@ void cf_ideal_summary_add(cf_ideal_summary *summary, const cf_ideal_sample *s)
 
     if (m->samples == 0) {
         m->t_first = s->t;
-        m->acc.theta0 = s->kin.theta;
+        m->acc.theta0 = m->acc.has_origin ? m->acc.origin : s->kin.theta;
         m->acc.energy0 = energy;
         m->acc.work0 = work;
         m->acc.work_drive_first = s->work_drive;
         m->drive_torque_min = m->drive_torque_max = s->drive_torque;
         m->speed.min = m->speed.max = omega;
-        m->acc.revolution = 0;
+        m->acc.revolution = revolution_of(s->kin.theta, m->acc.theta0);
+        m->acc.partial = cf_revolution_entered_part_way(s->kin.theta, m->acc.theta0);
         m->acc.rev_t_start = s->t;
         m->acc.rev_min = m->acc.rev_max = omega;
         m->energy_residual_max = -1.0;
@@ -391,7 +404,14 @@ void cf_ideal_summary_add(cf_ideal_summary *summary, const cf_ideal_sample *s)
         if (s->kinetic > m->kinetic_max) m->kinetic_max = s->kinetic;
 
         long k = revolution_of(s->kin.theta, m->acc.theta0);
-        if (k > m->acc.revolution) {
+        if (k > m->acc.revolution && m->acc.partial) {
+            /* A revolution entered part way (a continued run) is not one. */
+            m->acc.partial = 0;
+            m->acc.revolution = k;
+            m->acc.rev_t_start = s->t;
+            m->acc.rev_min = m->acc.rev_max = omega;
+            m->acc.rev_speed_integral = 0;
+        } else if (k > m->acc.revolution) {
             /* This sample closes the current revolution and opens the next:
              * it belongs to both. */
             double duration = s->t - m->acc.rev_t_start;
@@ -580,6 +600,44 @@ int cf_json_ideal_results(cJSON *r, const cf_ideal_summary *m)
     return ok;
 }
 
+int cf_json_study(cJSON *root, const cf_steady_report *steady, const cf_restart_report *restart)
+{
+    int ok = 1;
+    if (steady) {
+        cJSON *st = cf_json_object(root, "steady"), *ch = NULL;
+        ok = st && cJSON_AddBoolToObject(st, "converged", steady->converged != 0) &&
+             cf_json_long(st, "revolutions", steady->revolutions) &&
+             cf_json_long(st, "max_revolutions", steady->max_revolutions) &&
+             cf_json_number(st, "tolerance", steady->tolerance) && (ch = cf_json_object(st, "changes")) &&
+             cf_json_number(ch, "speed", steady->speed) &&
+             cf_json_number(ch, "eccentricity", steady->eccentricity) &&
+             cf_json_number(ch, "film_thickness", steady->film_thickness) &&
+             cf_json_number(ch, "pressure", steady->pressure);
+    } else {
+        ok = cJSON_AddNullToObject(root, "steady") != NULL;
+    }
+    if (restart) {
+        cJSON *re = cf_json_object(root, "restart");
+        ok = ok && re && cf_json_string(re, "file", restart->file) && cf_json_number(re, "t_s", restart->t) &&
+             cf_json_number(re, "theta_rad", restart->theta) &&
+             cf_json_number(re, "revolutions", restart->revolutions);
+    } else {
+        ok = ok && cJSON_AddNullToObject(root, "restart") != NULL;
+    }
+    return ok;
+}
+
+int cf_json_ideal_spans(cJSON *root, const cf_ideal_summary *m, const cf_ideal_summary *whole_run)
+{
+    int ok = root && cf_json_string(root, "results_span", whole_run ? "last_revolution" : "whole_run") &&
+             cf_json_ideal_results(cf_json_object(root, "results"), m);
+    if (whole_run)
+        ok = ok && cf_json_ideal_results(cf_json_object(root, "whole_run"), whole_run);
+    else
+        ok = ok && cJSON_AddNullToObject(root, "whole_run") != NULL;
+    return ok;
+}
+
 static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_info *info)
 {
     int ok = cf_json_string(root, "crankfilm_version", cf_version());
@@ -588,7 +646,8 @@ static int build_json(cJSON *root, const cf_ideal_summary *m, const cf_summary_i
     ok = ok && c && cf_json_string(c, "file", info->case_file) &&
          cf_json_string(c, "title", info->title);
     ok = ok && cf_json_run(root, info->status, info->message, info->end, info->stats);
-    return ok && cf_json_ideal_results(cf_json_object(root, "results"), m);
+    ok = ok && cf_json_study(root, info->steady, info->restart);
+    return ok && cf_json_ideal_spans(root, m, info->whole_run);
 }
 
 cf_status cf_ideal_summary_to_json(const cf_ideal_summary *summary,

@@ -25,6 +25,16 @@ int cf_json_run(cJSON *root, cf_status status, const char *message, const cf_run
 /* The keys of summary.json's "results" for an ideal summary, into r. */
 int cf_json_ideal_results(cJSON *r, const cf_ideal_summary *summary);
 
+/* "steady" and "restart" of summary.json: the reports, or null. */
+int cf_json_study(cJSON *root, const cf_steady_report *steady, const cf_restart_report *restart);
+/* "results_span", "results" (summary) and "whole_run" (whole_run, or null
+ * when summary is of the whole run) of an ideal summary. */
+int cf_json_ideal_spans(cJSON *root, const cf_ideal_summary *summary, const cf_ideal_summary *whole_run);
+
+/* Whether a run whose first sample is at theta entered its revolution
+ * (counted from theta0) part way, so that it is not a whole one. */
+int cf_revolution_entered_part_way(double theta, double theta0);
+
 /* Writes text and a newline to DIR/NAME atomically. */
 cf_status cf_output_write_text(const char *directory, const char *name, const char *text,
                                cf_error *err);

@@ -351,7 +351,19 @@ static int same_grid_point(const cf_ideal_point *p, const cf_joint_sample *s)
     return dtheta <= 1e-9 * (1.0 + fabs(s->theta)) || dt <= 1e-9 * (1.0 + fabs(s->t));
 }
 
+void cf_joint_summary_set_origin(cf_joint_summary *m, double theta0)
+{
+    m->acc.has_origin = 1;
+    m->acc.origin = theta0;
+    cf_ideal_summary_set_origin(&m->mechanism, theta0);
+}
+
 void cf_joint_summary_add(cf_joint_summary *m, const cf_joint_sample *s, const cf_ideal_trace *trace)
+{
+    cf_joint_summary_add_pair(m, s, cf_ideal_trace_at(trace, (size_t)m->mechanism.samples));
+}
+
+void cf_joint_summary_add_pair(cf_joint_summary *m, const cf_joint_sample *s, const cf_ideal_point *p)
 {
     long index = m->mechanism.samples;
     cf_ideal_sample as;
@@ -384,17 +396,17 @@ void cf_joint_summary_add(cf_joint_summary *m, const cf_joint_sample *s, const c
     cf_ideal_summary_add(&m->mechanism, &as);
 
     if (index == 0) {
-        m->acc.theta0 = s->theta;
+        m->acc.theta0 = m->acc.has_origin ? m->acc.origin : s->theta;
         m->acc.work_film0 = s->work_film;
         m->acc.work_drive0 = s->work_drive;
         m->acc.t0 = s->t;
-        m->acc.revolution = 0;
+        m->acc.revolution = revolution_of(s->theta, m->acc.theta0);
+        m->acc.partial = cf_revolution_entered_part_way(s->theta, m->acc.theta0);
         m->acc.rev_t_start = s->t;
         m->acc.rev_work_film_start = s->work_film;
     }
     /* The comparison with the ideal run; a sample that closes a revolution
      * belongs to it and to the next. */
-    const cf_ideal_point *p = cf_ideal_trace_at(trace, (size_t)index);
     int compared = 0;
     if (p) {
         if (same_grid_point(p, s)) {
@@ -407,7 +419,16 @@ void cf_joint_summary_add(cf_joint_summary *m, const cf_joint_sample *s, const c
     }
     if (index > 0) {
         long k = revolution_of(s->theta, m->acc.theta0);
-        if (k > m->acc.revolution) {
+        if (k > m->acc.revolution && m->acc.partial) {
+            /* A revolution entered part way (a continued run) is not one. */
+            m->acc.partial = 0;
+            m->acc.revolution = k;
+            m->acc.rev_t_start = s->t;
+            m->acc.rev_work_film_start = s->work_film;
+            comparison_reset(&m->acc.compare_revolution);
+            if (compared)
+                compare(&m->acc.compare_revolution, p, s);
+        } else if (k > m->acc.revolution) {
             double duration = s->t - m->acc.rev_t_start;
             m->has_last_revolution = 1;
             m->last_revolution_t_start = m->acc.rev_t_start;
@@ -501,7 +522,7 @@ static int add_difference(cJSON *parent, const char *key, const char *unit, cons
            cf_json_number(o, "t_s", d->t) && cf_json_number(o, k2, d->joint) && cf_json_number(o, k3, d->ideal);
 }
 
-static int build_joint_results(cJSON *r, const cf_joint_summary *m, const cf_joint_summary_info *info)
+static int build_joint_results(cJSON *r, const cf_joint_summary *m, const cf_joint_stats *stats)
 {
     int ok = cf_json_ideal_results(r, &m->mechanism);
 
@@ -523,7 +544,7 @@ static int build_joint_results(cJSON *r, const cf_joint_summary *m, const cf_joi
 
     cJSON *contact = cf_json_object(r, "contact");
     double duration = m->mechanism.t_last - m->mechanism.t_first;
-    double in_contact = info->stats ? info->stats->time_in_contact : NAN;
+    double in_contact = stats ? stats->time_in_contact : NAN;
     ok = ok && contact && cf_json_number(contact, "time_s", in_contact) &&
          cf_json_number(contact, "fraction", duration > 0 ? in_contact / duration : NAN) &&
          cf_json_long(contact, "samples", m->contact_samples);
@@ -532,7 +553,7 @@ static int build_joint_results(cJSON *r, const cf_joint_summary *m, const cf_joi
     ok = ok && sw && cf_json_long(sw, "count", m->switches) && cf_json_long(sw, "to_contact", m->to_contact) &&
          cf_json_long(sw, "to_lubricated", m->to_lubricated) &&
          cf_json_long(sw, "chatter_switches", m->chatter_switches) &&
-         cf_json_long(sw, "chatter_episodes", info->stats ? info->stats->chatter_episodes : 0) &&
+         cf_json_long(sw, "chatter_episodes", stats ? stats->chatter_episodes : 0) &&
          cf_json_number(sw, "energy_lost_J", m->switch_energy_lost) &&
          cf_json_number(sw, "eps_min", m->switch_eccentricity_min) &&
          cf_json_number(sw, "eps_max", m->switch_eccentricity_max);
@@ -611,18 +632,26 @@ static int build_joint_json(cJSON *root, const cf_joint_summary *m, const cf_joi
              cf_json_long(g, "chatter_episodes", info->stats->chatter_episodes) &&
              cf_json_number(g, "time_in_contact_s", info->stats->time_in_contact);
 
+    ok = ok && cf_json_study(root, info->steady, info->restart);
+    ok = ok && cf_json_string(root, "results_span", info->whole_run ? "last_revolution" : "whole_run");
     if (info->joint_ran) {
-        ok = ok && build_joint_results(cf_json_object(root, "results"), m, info);
-        ok = ok && build_comparison(cf_json_object(root, "comparison"), m);
+        const cf_joint_stats *rs = info->whole_run && info->results_stats ? info->results_stats : info->stats;
+        ok = ok && build_joint_results(cf_json_object(root, "results"), m, rs);
+        if (info->whole_run)
+            ok = ok && build_joint_results(cf_json_object(root, "whole_run"), info->whole_run, info->stats);
+        else
+            ok = ok && cJSON_AddNullToObject(root, "whole_run");
+        ok = ok && build_comparison(cf_json_object(root, "comparison"), info->whole_run ? info->whole_run : m);
     } else {
-        ok = ok && cJSON_AddNullToObject(root, "results") && cJSON_AddNullToObject(root, "comparison");
+        ok = ok && cJSON_AddNullToObject(root, "results") && cJSON_AddNullToObject(root, "whole_run") &&
+             cJSON_AddNullToObject(root, "comparison");
     }
 
     if (info->ideal && info->ideal_info) {
         cJSON *id = cf_json_object(root, "ideal");
         const cf_summary_info *ii = info->ideal_info;
         ok = ok && id && cf_json_run(id, ii->status, ii->message, ii->end, ii->stats) &&
-             cf_json_ideal_results(cf_json_object(id, "results"), info->ideal);
+             cf_json_study(id, ii->steady, ii->restart) && cf_json_ideal_spans(id, info->ideal, ii->whole_run);
     } else {
         ok = ok && cJSON_AddNullToObject(root, "ideal");
     }

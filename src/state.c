@@ -36,6 +36,7 @@ void cf_run_state_free(cf_run_state *state)
 cf_state_kind cf_run_state_kind(const cf_run_state *s) { return (cf_state_kind)s->values[ST_KIND]; }
 double cf_run_state_time(const cf_run_state *s) { return s->values[ST_T]; }
 double cf_run_state_theta(const cf_run_state *s) { return s->values[ST_Y]; }
+double cf_run_state_start_angle(const cf_run_state *s) { return s->values[ST_THETA0]; }
 
 const double *cf_run_state_values(const cf_run_state *s, size_t *n)
 {
@@ -75,6 +76,13 @@ cf_status cf_run_state_from_values(const double *v, size_t n, cf_run_state **sta
     memcpy(s->values, v, n * sizeof *v);
     *state = s;
     return CF_OK;
+}
+
+cf_status cf_run_options_check_start(const cf_run_options *options, const cf_run_state *start,
+                                     cf_error *err)
+{
+    double theta_end;
+    return start ? cf_run_state_continued_end(start->values, options, &theta_end, err) : CF_OK;
 }
 
 cf_status cf_run_state_continued_end(const double *sv, const cf_run_options *options,

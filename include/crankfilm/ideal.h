@@ -115,6 +115,11 @@ typedef struct {
  * limit, 10^7 steps, steady tolerance 1e-4. */
 void cf_run_options_default(cf_run_options *options);
 cf_status cf_run_options_check(const cf_run_options *options, cf_error *err);
+/* Whether a run with these options can continue from `start` (NULL: a
+ * run from t = 0 always can): CF_ERR_INVALID if the saved run already
+ * reached these options' end ("nothing to continue"). */
+cf_status cf_run_options_check_start(const cf_run_options *options, const cf_run_state *start,
+                                     cf_error *err);
 
 /* Integrator statistics, as CVODE reports them, plus wall time. */
 typedef struct {

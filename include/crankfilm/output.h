@@ -119,10 +119,18 @@ typedef struct {
         long revolution;                /* index of the current revolution */
         double rev_t_start, rev_min, rev_max, rev_speed_integral;
         double work_drive_first;
+        int has_origin, partial;        /* cf_ideal_summary_set_origin */
+        double origin;
     } acc;
 } cf_ideal_summary;
 
 void cf_ideal_summary_init(cf_ideal_summary *summary);
+/* Revolutions count from theta0 instead of the first sample's angle: a run
+ * continued from a saved state (whose first sample is where the saved run
+ * stopped) counts them from the original start, and a revolution it
+ * enters part way is not a complete one.  Call after init, before the
+ * first sample. */
+void cf_ideal_summary_set_origin(cf_ideal_summary *summary, double theta0);
 void cf_ideal_summary_add(cf_ideal_summary *summary,
                           const cf_ideal_sample *sample);
 /* Turns the integrals into means.  Call once, after the last sample. */
@@ -130,6 +138,23 @@ void cf_ideal_summary_finish(cf_ideal_summary *summary);
 
 /* "completed" for CF_OK, "interrupted" for CF_INTERRUPTED, else "failed". */
 const char *cf_run_outcome_name(cf_status status);
+
+/* A run to the periodic steady state (CF_END_STEADY): how it ended. */
+typedef struct {
+    int converged;                /* 0: max_revolutions ran out first */
+    long revolutions;             /* whole revolutions run, from t = 0 */
+    long max_revolutions;
+    double tolerance;
+    /* The last cycle-to-cycle changes (cf_run_end); NaN (null) for what
+     * was not watched: the ideal model watches the crank speed only. */
+    double speed, eccentricity, film_thickness, pressure;
+} cf_steady_report;
+
+/* A run continued from a state file (crankfilm run --restart). */
+typedef struct {
+    const char *file;
+    double t, theta, revolutions;  /* where it continued from */
+} cf_restart_report;
 
 /* What summary.json records besides the summary itself.  Strings may be
  * NULL (written as null); end and stats may be NULL (written as null). */
@@ -140,6 +165,13 @@ typedef struct {
     const char *message;         /* why it stopped; "" or NULL when it completed */
     const cf_run_end *end;
     const cf_run_stats *stats;
+    const cf_steady_report *steady;     /* NULL: not a steady-state run */
+    const cf_restart_report *restart;   /* NULL: not continued */
+    /* NULL: the summary is of the whole run ("results_span": "whole_run").
+     * Otherwise the summary is of the last revolution (a steady run's
+     * converged cycle, "results_span": "last_revolution") and this is the
+     * whole run's, written as "whole_run". */
+    const cf_ideal_summary *whole_run;
 } cf_summary_info;
 
 /* The summary as JSON text (malloc'd, caller frees with free()). */

@@ -134,6 +134,8 @@ typedef struct {
         double rev_t_start, rev_work_film_start;
         cf_comparison compare_revolution;   /* the revolution under way */
         double last_theta, last_t, last_work_film, last_work_drive;
+        int has_origin, partial;        /* cf_joint_summary_set_origin */
+        double origin;
     } acc;
 } cf_joint_summary;
 
@@ -142,6 +144,12 @@ void cf_joint_summary_init(cf_joint_summary *summary);
  * with point k of the trace, if it has one. */
 void cf_joint_summary_add(cf_joint_summary *summary, const cf_joint_sample *sample,
                           const cf_ideal_trace *trace);
+/* The same with the ideal run's point for this sample given (NULL: none):
+ * for a summary of part of a run, whose sample k is not the trace's. */
+void cf_joint_summary_add_pair(cf_joint_summary *summary, const cf_joint_sample *sample,
+                               const cf_ideal_point *ideal);
+/* Revolutions count from theta0, as cf_ideal_summary_set_origin. */
+void cf_joint_summary_set_origin(cf_joint_summary *summary, double theta0);
 void cf_joint_summary_add_switch(cf_joint_summary *summary, const cf_switch_event *event);
 void cf_joint_summary_finish(cf_joint_summary *summary);
 
@@ -161,9 +169,19 @@ typedef struct {
     int joint_ran;                       /* 0: results/comparison are null */
     const cf_run_end *end;               /* the joint run's */
     const cf_joint_stats *stats;
-    /* The ideal run, as its own summary.json would have it. */
+    /* The ideal run, as its own summary.json would have it (with its own
+     * whole_run, steady and restart). */
     const cf_ideal_summary *ideal;
     const cf_summary_info *ideal_info;
+    const cf_steady_report *steady;     /* NULL: not a steady-state run */
+    const cf_restart_report *restart;   /* NULL: not continued */
+    /* NULL: the summary is of the whole run.  Otherwise the summary is of
+     * the last revolution (a steady run's converged cycle: "results") and
+     * this is the whole run's ("whole_run", and the "comparison", which has
+     * both spans); results_stats then gives the last revolution's time in
+     * contact and chatter episodes (stats the whole run's). */
+    const cf_joint_summary *whole_run;
+    const cf_joint_stats *results_stats;
 } cf_joint_summary_info;
 
 cf_status cf_joint_summary_to_json(const cf_joint_summary *summary,

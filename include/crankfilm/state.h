@@ -33,6 +33,9 @@ typedef struct cf_run_state cf_run_state;
 cf_state_kind cf_run_state_kind(const cf_run_state *state);
 double cf_run_state_time(const cf_run_state *state);
 double cf_run_state_theta(const cf_run_state *state);
+/* The crank angle at t = 0 of the run the state continues: revolutions
+ * count from it, across restarts. */
+double cf_run_state_start_angle(const cf_run_state *state);
 
 /* The flat form: n values, valid while the state lives. */
 const double *cf_run_state_values(const cf_run_state *state, size_t *n);
