@@ -55,14 +55,25 @@ int cli_stop_requested(void);
  * workers call it for each case, so a case runs exactly as `run` runs it. */
 int cli_run_case(const char *case_path, const char *dir, const cf_case *c, int quiet,
                  int verbose);
+/* The same, continuing from the state file restart_path (--restart; NULL:
+ * from t = 0), which must belong to the case (restart.h). */
+int cli_run_case_from(const char *case_path, const char *dir, const cf_case *c, int quiet,
+                      int verbose, const char *restart_path);
 
-/* --------------------------------------------------------------- joint run */
+/* --------------------------------------------------------------- the runs */
 
-/* `crankfilm run` for a case with a clearance joint: the ideal model, then
- * the joint model, on the same inputs; writes everything but resolved.ini
- * (already written) into dir.  Returns an exit code. */
+struct cli_restart_s;
+
+/* `crankfilm run` for a case with ideal joints (run_ideal.c), and for a
+ * case with a clearance joint (run_joint.c: the ideal model, then the
+ * joint model, on the same inputs; with until = steady the joint first);
+ * each writes everything but resolved.ini (already written) into dir,
+ * state.h5 included, continuing from restart if not NULL.  Return an exit
+ * code. */
+int cli_run_ideal(const char *case_path, const char *dir, const cf_case *c, int quiet,
+                  int verbose, const struct cli_restart_s *restart);
 int cli_run_joint(const char *case_path, const char *dir, const cf_case *c, int quiet,
-                  int verbose);
+                  int verbose, const struct cli_restart_s *restart);
 
 /* ------------------------------------------------------------------ plot */
 

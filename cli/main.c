@@ -20,6 +20,7 @@
 
 #include "bearing_cli.h"
 #include "cli.h"
+#include "restart.h"
 #include "crankfilm/config.h"
 #include "crankfilm/ideal.h"
 #include "crankfilm/joint.h"
@@ -63,7 +64,9 @@ static const char usage_main[] =
     "(the 3-DOF clearance model and the hybrid film/contact model) beside them.\n"
     "\n"
     "commands:\n"
-    "  run CASE.ini [-o DIR]   simulate a case; results in DIR (default out/CASE)\n"
+    "  run CASE.ini [-o DIR] [--restart FILE]\n"
+    "                          simulate a case; results in DIR (default out/CASE);\n"
+    "                          continue a saved run (DIR/state.h5)\n"
     "  check CASE.ini          validate a case file\n"
     "  plot DIR                make plots of a run's results in DIR/plots\n"
     "  bearing [FILE.ini]      steady bearing design chart (CSV), or the\n"
@@ -83,13 +86,14 @@ static const char usage_main[] =
     "            2 bad input or usage\n";
 
 static const char usage_run[] =
-    "usage: crankfilm run CASE.ini [-o DIR] [--quiet] [--verbose]\n"
+    "usage: crankfilm run CASE.ini [-o DIR] [--restart FILE] [--quiet] [--verbose]\n"
     "\n"
     "Simulates the case and writes into DIR (default ./out/CASE, CASE being the\n"
     "file name without .ini):\n"
     "  resolved.ini     every parameter in SI, defaults filled in (runnable)\n"
     "  timeseries.csv   one row per output sample\n"
     "  summary.json     peaks, means, speed fluctuation, how the run ended\n"
+    "  state.h5         where the run stopped, to continue it (--restart)\n"
     "With a clearance joint ([joint] model = lubricated or hybrid) the ideal\n"
     "model runs first on the same inputs, then the joint model, and DIR gets:\n"
     "  timeseries-ideal.csv  the ideal model, one row per output sample\n"
@@ -99,9 +103,19 @@ static const char usage_run[] =
     "                   comparison with the ideal model, both runs' endings\n"
     "  fields.h5        pressure fields of the last revolution (HDF5), with\n"
     "                   midplane.csv and snapshot-K.csv for the plots\n"
-    "Ctrl-C stops the run; what was computed so far is kept (exit code 1).\n"
+    "With [simulation] until = steady the joint model runs first, to its\n"
+    "periodic steady state, the ideal model then as many revolutions, and the\n"
+    "summary is of the last revolution; a run that reaches max_revolutions\n"
+    "first says so on stderr (exit code 0) and is marked not converged.\n"
+    "Ctrl-C stops the run; what was computed so far is kept (exit code 1), and\n"
+    "state.h5 says where it stopped.\n"
     "\n"
     "  -o, --output DIR   where to write the results\n"
+    "  --restart FILE     continue the run saved in FILE (a state.h5 of the same\n"
+    "                     case; [simulation] until, revolutions, duration,\n"
+    "                     max_revolutions, steady_tolerance and the title may\n"
+    "                     differ, to extend it): the time series start where it\n"
+    "                     stopped and run to this case's end\n"
     "  -q, --quiet        no progress bar, no summary\n"
     "  -v, --verbose      print the integrator's statistics (and the film\n"
     "                     solves) after the run\n";
@@ -134,6 +148,7 @@ typedef struct {
     const char *positional[4];
     int npositional;
     const char *output_dir;
+    const char *restart;
     int help, version, quiet, verbose;
 } cli_args;
 
@@ -160,6 +175,14 @@ static int parse_args(int argc, char **argv, cli_args *a)
                     return -1;
                 }
                 a->output_dir = argv[++i];
+            } else if (!strcmp(arg, "--restart")) {
+                if (i + 1 >= argc || !*argv[i + 1]) {
+                    fprintf(stderr, "crankfilm: --restart needs a state file (DIR/state.h5)\n");
+                    return -1;
+                }
+                a->restart = argv[++i];
+            } else if (!strncmp(arg, "--restart=", 10) && arg[10]) {
+                a->restart = arg + 10;
             } else if (!strncmp(arg, "--output=", 9)) {
                 a->output_dir = arg + 9;
             } else if (!strncmp(arg, "-o", 2)) {
@@ -239,6 +262,9 @@ static void describe_case(FILE *out, const cf_case *c)
     fprintf(out, "; load %s", cf_load_type_name(c->load.type));
     if (r->end_type == CF_END_REVOLUTIONS)
         fprintf(out, "; %s revolutions", cli_num(b1, sizeof b1, r->revolutions, 6));
+    else if (r->end_type == CF_END_STEADY)
+        fprintf(out, "; until steady (tolerance %s, at most %s revolutions)",
+                cli_num(b1, sizeof b1, r->steady_tolerance, 3), cli_num(b2, sizeof b2, r->revolutions, 6));
     else
         fprintf(out, "; %s s", cli_num(b1, sizeof b1, r->end_time, 6));
     if (r->grid_type == CF_GRID_ANGLE)
@@ -328,188 +354,30 @@ static int command_check(const cli_args *a)
 
 /* -------------------------------------------------------------------- run */
 
-typedef struct {
-    cf_atomic_file *csv;
-    cf_ideal_summary summary;
-    cf_error write_err;       /* why the CSV writer stopped the run */
-    int write_failed;
-    double theta0, revolutions;
-    cli_progress progress;
-} run_context;
-
-static int on_sample(const cf_ideal_sample *s, void *user)
-{
-    run_context *ctx = user;
-    if (ctx->summary.samples == 0)
-        ctx->theta0 = s->kin.theta;
-    ctx->revolutions = (s->kin.theta - ctx->theta0) / (2 * CF_PI);
-    cf_ideal_summary_add(&ctx->summary, s);
-    if (cf_timeseries_write_sample(ctx->csv, s, &ctx->write_err) != CF_OK) {
-        ctx->write_failed = 1;
-        return 1;
-    }
-    return 0;
-}
-
-static int on_step(double fraction, double t, double theta, void *user)
-{
-    run_context *ctx = user;
-    if (cli_stop_requested())
-        return 1;
-    if (ctx->summary.samples > 0)
-        ctx->revolutions = (theta - ctx->theta0) / (2 * CF_PI);
-    cli_progress_update(&ctx->progress, fraction, t, ctx->revolutions);
-    return 0;
-}
-
-static void print_stats(const cf_run_stats *s)
-{
-    char b[32];
-    printf("integrator statistics (CVODE, BDF):\n"
-           "  steps              %ld\n"
-           "  rhs evaluations    %ld\n"
-           "  jacobian evals     %ld\n"
-           "  linear setups      %ld\n"
-           "  nonlinear iters    %ld\n"
-           "  nonlinear failures %ld\n"
-           "  error test fails   %ld\n"
-           "  root evaluations   %ld\n"
-           "  samples            %ld\n"
-           "  wall time          %s s\n",
-           s->steps, s->rhs_evals, s->jac_evals, s->lin_setups, s->nonlin_iters,
-           s->nonlin_conv_fails, s->err_test_fails, s->root_evals, s->samples,
-           cli_num(b, sizeof b, s->wall_seconds, 4));
-}
-
-static void print_summary(const char *dir, const cf_ideal_summary *m,
-                          const cf_run_end *end)
-{
-    char b1[32], b2[32], b3[32], b4[32];
-    printf("%s revolutions, %s s simulated\n",
-           cli_num(b1, sizeof b1, end->revolutions, 6),
-           cli_num(b2, sizeof b2, end->t, 6));
-    printf("  drive torque: peak |T| %s N.m at %s deg, mean %s N.m; mean power %s W\n",
-           cli_num(b1, sizeof b1, m->drive_torque_peak.value, 5),
-           cli_num(b2, sizeof b2, m->drive_torque_peak.theta_deg, 4),
-           cli_num(b3, sizeof b3, m->drive_torque_mean, 5),
-           cli_num(b4, sizeof b4, m->drive_power_mean, 5));
-    const cf_speed_stats *sp =
-        m->has_last_revolution ? &m->last_revolution_speed : &m->speed;
-    printf("  crank speed%s: mean %s rpm, fluctuation %s\n",
-           m->has_last_revolution ? " (last revolution)" : "",
-           cli_num(b1, sizeof b1, sp->mean * 60.0 / (2 * CF_PI), 6),
-           cli_num(b2, sizeof b2, sp->fluctuation, 4));
-    printf("  peak reactions: O %s N, A %s N, B %s N, guide %s N\n",
-           cli_num(b1, sizeof b1, m->reaction_o_peak.value, 5),
-           cli_num(b2, sizeof b2, m->reaction_a_peak.value, 5),
-           cli_num(b3, sizeof b3, m->reaction_b_peak.value, 5),
-           cli_num(b4, sizeof b4, m->guide_normal_peak.value, 5));
-    printf("  results in %s/\n", dir);
-}
-
 /* Everything `crankfilm run` does once the case is loaded (cli.h). */
 int cli_run_case(const char *path, const char *dir, const cf_case *c, int quiet, int verbose)
 {
-    int code = CLI_EXIT_USAGE;
-    cf_ideal *model = NULL;
-    run_context ctx;
-    memset(&ctx, 0, sizeof ctx);
+    return cli_run_case_from(path, dir, c, quiet, verbose, NULL);
+}
+
+int cli_run_case_from(const char *path, const char *dir, const cf_case *c, int quiet, int verbose,
+                      const char *restart_path)
+{
     cf_error err;
     cf_error_clear(&err);
+    cli_restart *restart = NULL;
 
     if (cf_output_make_directory(dir, &err) != CF_OK ||
         cf_case_write_resolved(c, dir, "resolved.ini", &err) != CF_OK) {
         fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
-        goto done;
+        return CLI_EXIT_USAGE;
     }
-    if (c->has_joint) {
-        code = cli_run_joint(path, dir, c, quiet, verbose);
-        goto done;
-    }
-    if (cf_ideal_create(&c->mechanism, &c->drive, &c->load, &model, &err) != CF_OK) {
-        fprintf(stderr, "crankfilm: %s: %s\n", path, err.message);
-        goto done;
-    }
-    if (cf_atomic_open(dir, "timeseries.csv", &ctx.csv, &err) != CF_OK ||
-        cf_timeseries_write_header(ctx.csv, &err) != CF_OK) {
-        fprintf(stderr, "crankfilm: %s\n", err.message);
-        goto done;
-    }
-
-    cf_ideal_summary_init(&ctx.summary);
-    cf_error_clear(&ctx.write_err);
-    cli_progress_init(&ctx.progress, !quiet && isatty(STDERR_FILENO));
-    cli_install_stop_handlers();
-
-    cf_run_stats stats;
-    cf_run_end end;
-    memset(&stats, 0, sizeof stats);
-    memset(&end, 0, sizeof end);
-    cf_status st = cf_ideal_run(model, &c->run, on_sample, &ctx, on_step, &ctx,
-                                &stats, &end, &err);
-    cli_progress_clear(&ctx.progress);
-    cf_ideal_summary_finish(&ctx.summary);
-
-    /* The writer's own error says more than "stopped by the callback". */
-    cf_status outcome = st;
-    const char *why = st == CF_OK ? "" : err.message;
-    if (ctx.write_failed) {
-        outcome = ctx.write_err.status;
-        why = ctx.write_err.message;
-    }
-
-    /* The rows computed so far are kept whatever happened. */
-    cf_error commit_err;
-    cf_error_clear(&commit_err);
-    cf_status cst = cf_atomic_commit(ctx.csv, &commit_err);
-    ctx.csv = NULL;
-    if (cst != CF_OK) {
-        fprintf(stderr, "crankfilm: %s\n", commit_err.message);
-        if (outcome == CF_OK || outcome == CF_INTERRUPTED) {
-            outcome = cst;
-            why = commit_err.message;
-        }
-    }
-
-    cf_summary_info info = {
-        .case_file = c->source_path ? c->source_path : path,
-        .title = c->title,
-        .status = outcome,
-        .message = why,
-        .end = &end,
-        .stats = &stats,
-    };
-    cf_error json_err;
-    cf_error_clear(&json_err);
-    cf_status jst = cf_ideal_summary_write_json(&ctx.summary, &info, dir,
-                                                "summary.json", &json_err);
-    if (jst != CF_OK)
-        fprintf(stderr, "crankfilm: %s\n", json_err.message);
-
-    char tb[32], rb[32];
-    if (outcome == CF_INTERRUPTED) {
-        fprintf(stderr, "crankfilm: %s: interrupted at t = %s s (%s revolutions); "
-                "results so far in %s/\n",
-                path, cli_num(tb, sizeof tb, end.t, 6),
-                cli_num(rb, sizeof rb, end.revolutions, 6), dir);
-    } else if (outcome != CF_OK) {
-        fprintf(stderr, "crankfilm: %s: run failed at t = %s s: %s (%s); "
-                "results so far in %s/\n",
-                path, cli_num(tb, sizeof tb, end.t, 6), why,
-                cf_status_name(outcome), dir);
-    } else if (!quiet && jst == CF_OK) {
-        print_summary(dir, &ctx.summary, &end);
-    }
-    if (verbose)
-        print_stats(&stats);
-
-    code = (outcome == CF_OK && jst == CF_OK) ? CLI_EXIT_OK : CLI_EXIT_RUN_FAILED;
-    if (fflush(stdout) != 0 && code == CLI_EXIT_OK)
-        code = CLI_EXIT_RUN_FAILED;
-
-done:
-    cf_atomic_discard(ctx.csv);
-    cf_ideal_free(model);
+    /* The state file against the case just resolved into dir. */
+    if (restart_path && cli_restart_load(restart_path, dir, c, &restart) != 0)
+        return CLI_EXIT_USAGE;
+    int code = c->has_joint ? cli_run_joint(path, dir, c, quiet, verbose, restart)
+                            : cli_run_ideal(path, dir, c, quiet, verbose, restart);
+    cli_restart_free(restart);
     return code;
 }
 
@@ -533,7 +401,7 @@ static int command_run(const cli_args *a)
     cf_units *units = NULL;
     cf_case *c = NULL;
     if (load_case(path, &units, &c) == 0)
-        code = cli_run_case(path, dir, c, a->quiet, a->verbose);
+        code = cli_run_case_from(path, dir, c, a->quiet, a->verbose, a->restart);
     cf_case_free(c);
     cf_units_free(units);
     free(dir_owned);
@@ -590,6 +458,10 @@ int main(int argc, char **argv)
     }
     if (a.output_dir && !is_run) {
         fprintf(stderr, "crankfilm: -o is an option of run only\n");
+        return CLI_EXIT_USAGE;
+    }
+    if (a.restart && !is_run) {
+        fprintf(stderr, "crankfilm: --restart is an option of run only\n");
         return CLI_EXIT_USAGE;
     }
     if (is_run)
