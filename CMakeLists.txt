@@ -92,6 +92,21 @@ set_target_properties(crankfilm_cli PROPERTIES OUTPUT_NAME crankfilm)
 target_compile_options(crankfilm_cli PRIVATE ${CRANKFILM_WARNINGS})
 target_link_libraries(crankfilm_cli PRIVATE crankfilm PkgConfig::CJSON)
 
+# MPI (optional, on when found): `mpirun -np N crankfilm sweep ...` shares
+# the cases among the ranks (cli/sweep.c).  Only the program links it; it
+# calls MPI_Init only when a launcher started it, so `crankfilm run` and a
+# plain `crankfilm sweep` never need mpirun.
+find_package(MPI COMPONENTS C QUIET)
+option(CRANKFILM_MPI "Build crankfilm sweep with MPI (Debian: libopenmpi-dev)" ${MPI_C_FOUND})
+if(CRANKFILM_MPI)
+  if(NOT MPI_C_FOUND)
+    message(FATAL_ERROR "CRANKFILM_MPI is ON but no MPI C library was found (Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+  target_link_libraries(crankfilm_cli PRIVATE MPI::MPI_C)
+  target_compile_definitions(crankfilm_cli PRIVATE CRANKFILM_HAVE_MPI=1)
+endif()
+message(STATUS "crankfilm sweep with MPI: ${CRANKFILM_MPI}")
+
 # ------------------------------------------------------------------ install
 install(TARGETS crankfilm crankfilm_cli
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

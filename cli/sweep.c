@@ -85,7 +85,6 @@ typedef struct {
     int rank, size;
 } sweep_mpi;
 
-#ifdef CRANKFILM_HAVE_MPI
 /* Launched by mpirun (or another MPI launcher)?  Only then is MPI started,
  * so that a plain `crankfilm sweep` or `run` never needs a launcher. */
 static int launched_by_mpi(void)
@@ -93,7 +92,18 @@ static int launched_by_mpi(void)
     return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMIX_RANK") || getenv("PMI_SIZE") ||
            getenv("PMI_RANK");
 }
-#endif
+
+/* The number of processes the launcher started, 1 if it does not say. */
+static long launched_ranks(void)
+{
+    const char *names[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
+        const char *v = getenv(names[i]);
+        if (v && atol(v) > 0)
+            return atol(v);
+    }
+    return 1;
+}
 
 static void mpi_start(sweep_mpi *m)
 {
@@ -107,6 +117,19 @@ static void mpi_start(sweep_mpi *m)
         MPI_Comm_size(MPI_COMM_WORLD, &m->size);
     }
 #endif
+}
+
+/* 0, or -1 (reported) if several ranks were launched but this program
+ * cannot share the cases among them: each would run the whole sweep into
+ * the same folder. */
+static int mpi_check(const sweep_mpi *m)
+{
+    if (m->active || !launched_by_mpi() || launched_ranks() < 2)
+        return 0;
+    fprintf(stderr, "crankfilm: sweep: started by an MPI launcher with %ld processes, but this crankfilm was "
+                    "built without MPI (-DCRANKFILM_MPI=ON, Debian's libopenmpi-dev); run it with -np 1 or "
+                    "without mpirun\n", launched_ranks());
+    return -1;
 }
 
 static void mpi_barrier(const sweep_mpi *m)
@@ -449,9 +472,11 @@ static void progress_draw(sweep_progress *p, int force)
         snprintf(left, sizeof left, "done");
     }
     char line[200];
+    char skipped[48] = "";
+    if (p->skipped)
+        snprintf(skipped, sizeof skipped, " (%zu skipped)", p->skipped);
     snprintf(line, sizeof line, "sweep: %zu/%zu done%s, %zu running, %zu failed, %s",
-             p->skipped + p->finished, p->total, p->skipped ? " (some skipped)" : "", p->running, p->failed,
-             left);
+             p->skipped + p->finished, p->total, skipped, p->running, p->failed, left);
     size_t len = strlen(line);
     fprintf(stderr, "\r%s%*s", line, p->width > len ? (int)(p->width - len) : 0, "");
     fflush(stderr);
@@ -674,6 +699,7 @@ static int run_cases(sweep_run *run, const size_t *queue, size_t n_queue, long j
         progress_draw(&run->progress, 0);
         sleep_briefly();
     }
+    run->progress.running = 0;
     progress_draw(&run->progress, 1);
     progress_clear(&run->progress);
     free(workers);
@@ -835,7 +861,7 @@ static int sweep_main(int argc, char **argv, int command_index, sweep_mpi *mpi)
     /* Every rank's cases are in their folders: rank 0 builds the table. */
     mpi_barrier(mpi);
     long total_skipped = mpi_sum(mpi, skipped);
-    long total_run = mpi_sum(mpi, (long)n_queue);
+    long total_run = mpi_sum(mpi, (long)run.progress.finished);
     int any_stopped = mpi_max(mpi, stopped);
     int rank0_code = CLI_EXIT_RUN_FAILED;
     if (mpi->rank == 0) {
@@ -918,6 +944,8 @@ int cli_sweep_command(int argc, char **argv, int *handled)
     *handled = 1;
     sweep_mpi mpi;
     mpi_start(&mpi);
+    if (mpi_check(&mpi) != 0)
+        return CLI_EXIT_USAGE;
     int code = sweep_main(argc, argv, i, &mpi);
     /* Usage errors are found by every rank alike; the rest is agreed on. */
     mpi_finish(&mpi);

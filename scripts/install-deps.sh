@@ -20,6 +20,8 @@ PACKAGES=(
   libopenblas-dev
   libhdf5-dev       # fields.h5, the pressure fields (the serial library)
   jq                # the CLI tests read summary.json with it
+  libopenmpi-dev    # optional MPI build: crankfilm sweep under mpirun
+  openmpi-bin       # mpirun, for the MPI sweep test
 )
 
 missing=()

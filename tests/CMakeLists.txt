@@ -26,6 +26,8 @@ foreach(src ${CRANKFILM_TEST_SOURCES})
 endforeach()
 # Shell tests drive the command-line program like a user would.
 file(GLOB CRANKFILM_SHELL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
+# cli_sweep_mpi.sh needs the MPI build and mpirun: registered below.
+list(FILTER CRANKFILM_SHELL_TESTS EXCLUDE REGEX "cli_sweep_mpi[.]sh$")
 foreach(script ${CRANKFILM_SHELL_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script})
@@ -33,3 +35,9 @@ foreach(script ${CRANKFILM_SHELL_TESTS})
     ENVIRONMENT "CRANKFILM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRANKFILM_BIN=$<TARGET_FILE:crankfilm_cli>"
     TIMEOUT 300)
 endforeach()
+if(CRANKFILM_MPI)
+  add_test(NAME cli_sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_mpi.sh)
+  set_tests_properties(cli_sweep_mpi PROPERTIES
+    ENVIRONMENT "CRANKFILM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRANKFILM_BIN=$<TARGET_FILE:crankfilm_cli>;MPIEXEC=${MPIEXEC_EXECUTABLE}"
+    TIMEOUT 300)
+endif()
