@@ -72,7 +72,9 @@ static int bench(const variant *v, cf_joint_model model, size_t na, size_t nz,
     double rate[MAX_REPEATS];
     cf_joint_stats st;
     cf_run_end end;
+    long solves = 0;
     for (int k = 0; k < repeats; ++k) {
+        long before = cf_film_solve_count(cf_joint_film(j));
         cf_status status = cf_joint_run(j, &o, no_op, NULL, NULL, NULL, NULL, NULL, &st, &end,
                                         &err);
         if (status != CF_OK) {
@@ -82,12 +84,13 @@ static int bench(const variant *v, cf_joint_model model, size_t na, size_t nz,
             return 1;
         }
         rate[k] = end.revolutions / st.integrator.wall_seconds;
+        solves = cf_film_solve_count(cf_joint_film(j)) - before;   /* this run's */
     }
     qsort(rate, (size_t)repeats, sizeof rate[0], compare_double);
     double n = end.revolutions;
     printf("| %-14s | %5zux%-3zu | %9.1f | %9.0f | %8.0f | %6.1f | %9.0f | %8.1f |\n", v->name,
            na, nz, rate[repeats / 2], st.integrator.steps / n, st.integrator.rhs_evals / n,
-           st.integrator.jac_evals / n, st.film_solves / n, st.switches / n);
+           st.integrator.jac_evals / n, solves / n, st.switches / n);
     cf_joint_free(j);
     return 0;
 }
