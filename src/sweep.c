@@ -352,6 +352,8 @@ typedef struct {
 
 static const cf_figure_spec cf_figures[] = {
     {"revolutions", "1", "stop.revolutions", NULL, "crank revolutions run"},
+    {"steady_converged", "1", "steady.converged", NULL,
+     "until = steady: 1 if the periodic steady state was reached, 0 if not (empty otherwise)"},
     {"h_min", "m", "results.film.h_min.min_m", NULL, "least film thickness over the samples"},
     {"h_min_theta", "deg", "results.film.h_min.theta_deg", NULL, "crank angle of h_min, in [0, 360)"},
     {"h_min_alpha", "deg", "results.film.h_min.alpha_deg", NULL, "where round the bearing h_min is"},
@@ -399,7 +401,8 @@ void cf_sweep_result_clear(cf_sweep_result *r)
         r->figures[i] = NAN;
 }
 
-/* The number at a dotted path, NaN if any part is missing or not a number. */
+/* The number at a dotted path (a boolean as 1 or 0), NaN if any part is
+ * missing or not a number. */
 static double cf_json_number(const cJSON *root, const char *path)
 {
     char part[64];
@@ -414,6 +417,8 @@ static double cf_json_number(const cJSON *root, const char *path)
         node = cJSON_GetObjectItemCaseSensitive(node, part);
         path += len + (dot ? 1 : 0);
     }
+    if (node && cJSON_IsBool(node))
+        return cJSON_IsTrue(node) ? 1.0 : 0.0;
     return node && cJSON_IsNumber(node) ? node->valuedouble : NAN;
 }
 
