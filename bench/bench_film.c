@@ -14,8 +14,9 @@
  *   jfo-step        fvm, JFO, one implicit Euler step (dt = T/720) from
  *                   the state accepted after the previous step
  *   short, long     the closed forms, for scale
- * Reported: microseconds per solve (median over K repeats of N solves),
- * and the mean number of cavitation iterations.
+ * Reported: microseconds per solve, wall clock and the thread's CPU time
+ * (each the median over K repeats of N solves; the CPU time is the steadier
+ * on a shared machine), and the mean number of cavitation iterations.
  */
 #define _POSIX_C_SOURCE 200809L   /* clock_gettime */
 
@@ -34,6 +35,15 @@ static double wall_seconds(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* CPU time of the calling thread: what the solve itself costs, less
+ * sensitive than the wall clock to other work on a shared machine. */
+static double thread_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -76,11 +86,11 @@ static int bench(const char *label, const cf_film_type *type, cf_cavitation cav,
         return 1;
     }
     const double dt = 1.0 / 60.0 / 720.0;
-    double times[MAX_REPEATS];
+    double times[MAX_REPEATS], cpu[MAX_REPEATS];
     long iterations = 0, counted = 0, k = 0;
     double checksum = 0;
     for (int r = 0; r < repeats; ++r) {
-        double t0 = wall_seconds();
+        double t0 = wall_seconds(), c0 = thread_seconds();
         for (long s = 0; s < solves; ++s, ++k) {
             cf_film_input in;
             orbit(&b, kind == RUN_SAME_E ? 0 : k, dt, &in);
@@ -107,10 +117,13 @@ static int bench(const char *label, const cf_film_type *type, cf_cavitation cav,
             ++counted;
         }
         times[r] = (wall_seconds() - t0) / (double)solves;
+        cpu[r] = (thread_seconds() - c0) / (double)solves;
     }
     qsort(times, (size_t)repeats, sizeof times[0], compare_double);
-    printf("%-14s %4zu x %-3zu %10.1f us/solve  %5.2f iterations  (checksum %.6g)\n", label,
-           na, nz, 1e6 * times[repeats / 2], (double)iterations / (double)counted, checksum);
+    qsort(cpu, (size_t)repeats, sizeof cpu[0], compare_double);
+    printf("%-14s %4zu x %-3zu %10.1f us/solve %10.1f us cpu  %5.2f iterations  (checksum "
+           "%.6g)\n", label, na, nz, 1e6 * times[repeats / 2], 1e6 * cpu[repeats / 2],
+           (double)iterations / (double)counted, checksum);
     cf_film_free(film);
     return 0;
 }
