@@ -292,6 +292,8 @@ static void row_positive_part(const fvm_state *s, const double *v, double out[3]
             double x = da, hc = s->half_c, hs = s->half_s;
             if (pn < 0.0) {
                 x = da * (p / (p - pn));
+                if (!(x > 0.0))
+                    continue;   /* p underflows against pn: nothing to add */
                 half_hat(x, &hc, &hs);
             }
             sx += p * (c * hc - side * sn * hs);
