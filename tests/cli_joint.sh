@@ -41,7 +41,9 @@ column_max() {
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 
 # Case A, one revolution (the grid: 1 deg, so 361 samples).
-sed 's/^revolutions *=.*/revolutions = 1/' "$src/examples/case-a.ini" >"$tmp/a.ini"
+# (The example may run until steady: its end keys become revolutions = 1.)
+sed -e 's/^until *=.*/revolutions = 1/' -e 's/^revolutions *=.*/revolutions = 1/' -e '/^max_revolutions/d' \
+  -e '/^steady_tolerance/d' "$src/examples/case-a.ini" >"$tmp/a.ini"
 sed 's/^critical_eccentricity *=.*/critical_eccentricity = 0.7/' "$tmp/a.ini" >"$tmp/a07.ini"
 expected_rows=361
 

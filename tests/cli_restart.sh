@@ -73,8 +73,13 @@ rows_of() { echo $(($(wc -l <"$1") - 1)); }
 first_row() { sed -n 2p "$1"; }
 last_row() { tail -n 1 "$1"; }
 
-sed 's/^revolutions *=.*/revolutions = 1/' "$src/examples/case-a.ini" >"$tmp/a1.ini"
-sed 's/^revolutions *=.*/revolutions = 2/' "$src/examples/case-a.ini" >"$tmp/a2.ini"
+# The example's end keys (until = steady, or revolutions) become revolutions = N.
+ends() {
+  sed -e "s/^until *=.*/revolutions = $2/" -e "s/^revolutions *=.*/revolutions = $2/" -e '/^max_revolutions/d' \
+      -e '/^steady_tolerance/d' "$1"
+}
+ends "$src/examples/case-a.ini" 1 >"$tmp/a1.ini"
+ends "$src/examples/case-a.ini" 2 >"$tmp/a2.ini"
 
 # ----------------------------------------- 1 revolution, continued to 2
 "$bin" run "$tmp/a2.ini" -o "$tmp/whole" -q 2>"$tmp/whole.err"; rc=$?

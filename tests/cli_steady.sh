@@ -48,7 +48,9 @@ near_rel() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d 
 rows_of() { echo $(($(wc -l <"$1") - 1)); }
 # steady INI MAX [TOLERANCE]: the case with until = steady
 steady() {
-  sed "s/^revolutions *=.*/until = steady\nmax_revolutions = $2${3:+\nsteady_tolerance = $3}/" "$1"
+  sed -e '/^until *=/d' -e '/^max_revolutions/d' -e '/^steady_tolerance/d' \
+      -e "s/^\[simulation\]/[simulation]\nuntil = steady\nmax_revolutions = $2${3:+\nsteady_tolerance = $3}/" \
+      -e '/^revolutions *=/d' "$1"
 }
 
 # --------------------------------------------- case A to its steady state
