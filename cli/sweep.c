@@ -786,10 +786,11 @@ static int sweep_main(int argc, char **argv, int command_index, sweep_mpi *mpi)
             goto done;
         }
         snprintf(scratch, n, "%s/.sweep-scratch-%d-%ld", dir, mpi->rank, (long)getpid());
-        if (cf_output_make_directory(scratch, &err) != CF_OK) {
+        int scratch_failed = cf_output_make_directory(scratch, &err) != CF_OK;
+        if (scratch_failed)
             fprintf(stderr, "crankfilm: %s\n", err.message);
+        if (mpi_max(mpi, scratch_failed))
             goto done;
-        }
     }
 
     sweep_run run;
