@@ -37,3 +37,11 @@ if(BUILD_TESTING)
   add_test(NAME bench_bearing_smoke COMMAND bench_bearing --points 3 --repeats 1 --grid 36x12)
   set_tests_properties(bench_bearing_smoke PROPERTIES TIMEOUT 120)
 endif()
+
+# Sweep throughput (issue 5): bench_sweep.sh on the program just built.
+if(BUILD_TESTING)
+  add_test(NAME bench_sweep_smoke
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_sweep.sh --cases-short 2 --cases-fvm 2 --jobs 1 --repeats 1)
+  set_tests_properties(bench_sweep_smoke PROPERTIES
+    ENVIRONMENT "CRANKFILM_BIN=$<TARGET_FILE:crankfilm_cli>" TIMEOUT 300)
+endif()

@@ -15,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 cases_short=16
-cases_fvm=8
+cases_fvm=8   # each at least 2: a range of N values
 jobs_list="1 2"
 repeats=3
 while [ $# -gt 0 ]; do

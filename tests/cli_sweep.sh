@@ -169,10 +169,10 @@ check "film.model: the words in the table" test "$(cut -d, -f2 "$out3/sweep.csv"
 check "film.model: case 2 ran the long film" test "$(jq -r .joint.film.model "$out3/cases/0002/summary.json")" = long
 
 # ------------------------------------------------------ Ctrl-C, resume
-# Twenty revolutions a case, one case at a time: the first is running when
+# Thirty revolutions a case, one case at a time: the first is running when
 # the signal comes.
 long=$tmp/long.ini
-sed 's/^revolutions = 1/revolutions = 20/' "$lub" >"$long"
+sed 's/^revolutions = 1/revolutions = 30/' "$lub" >"$long"
 out4=$tmp/stopped
 "$bin" sweep "$long" --vary bearing.viscosity=0.2Pa.s,0.3Pa.s,0.4Pa.s -o "$out4" -j 1 >"$tmp/stop.out" 2>"$tmp/stop.err" &
 pid=$!
