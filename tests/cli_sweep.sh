@@ -32,7 +32,8 @@ trap 'rm -rf "$tmp"' EXIT
 # one revolution, no fields: a short case.
 lub=$tmp/lub.ini
 sed -e 's/^model = hybrid/model = lubricated/' -e '/^critical_eccentricity/d' \
-    -e 's/^revolutions = .*/revolutions = 1/' -e 's/^fields = yes/fields = no/' \
+    -e 's/^revolutions = .*/revolutions = 1/' -e 's/^until = .*/revolutions = 1/' \
+    -e '/^max_revolutions/d' -e '/^steady_tolerance/d' -e 's/^fields = yes/fields = no/' \
     -e '/^snapshots/d' -e '/^grid = /d' "$src/examples/case-a.ini" >"$lub"
 "$bin" check "$lub" >/dev/null 2>&1 || fail "the test's case file is valid"
 

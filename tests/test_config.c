@@ -499,7 +499,7 @@ static void reference_case_a(void)
     CHECK_NEAR(c->drive.speed, 5000.0 * 2.0 * PI / 60.0, 1e-15 * 523.6);
     CHECK(c->drive.initial_angle == 0.0);
     CHECK(c->load.type == CF_LOAD_NONE);
-    CHECK(c->run.end_type == CF_END_REVOLUTIONS && c->run.revolutions == 3.0);
+    CHECK(c->run.end_type == CF_END_STEADY && c->run.revolutions == 20.0 && c->run.steady_tolerance == 1e-4);
     CHECK(c->run.grid_type == CF_GRID_ANGLE);
     CHECK_NEAR(c->run.grid_step, PI / 180.0, 1e-18);
     CHECK(c->run.rtol == 1e-8 && c->run.atol == 1e-10 && c->run.max_step == 0.0 &&
@@ -564,7 +564,7 @@ static void reference_case_b(void)
         /* Compression branch at 10 mm: p_s (1.03 / 0.53)^1.1. */
         CHECK_NEAR(cf_table_eval(t, 1, 0.01), 1e5 * pow(1.03 / 0.53, 1.1), 1e-3);
     }
-    CHECK(c->run.end_type == CF_END_REVOLUTIONS && c->run.revolutions == 20.0);
+    CHECK(c->run.end_type == CF_END_STEADY && c->run.revolutions == 60.0 && c->run.steady_tolerance == 1e-4);
     CHECK(c->has_joint == 1 && c->joint.model == CF_JOINT_HYBRID);
     CHECK_NEAR(c->bearing.radius, 4e-3, 1e-18);
     CHECK_NEAR(c->bearing.length, 12e-3, 1e-18);
