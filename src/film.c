@@ -103,7 +103,14 @@ void cf_film_free(cf_film *film)
 const char *cf_film_name(const cf_film *film) { return film->type->name; }
 const cf_bearing *cf_film_bearing(const cf_film *film) { return &film->bearing; }
 long cf_film_solve_count(const cf_film *film) { return film->solves; }
-int cf_film_has_memory(const cf_film *film) { return film->type->accept != NULL; }
+int cf_film_has_memory(const cf_film *film)
+{
+    /* A model that says how much memory it keeps is believed (fvm keeps
+     * some with JFO only); otherwise accept() is what memory needs. */
+    if (film->type->memory_size)
+        return film->type->memory_size(film->state) > 0;
+    return film->type->accept != NULL;
+}
 
 size_t cf_film_memory_size(const cf_film *film)
 {
@@ -112,7 +119,7 @@ size_t cf_film_memory_size(const cf_film *film)
 
 void cf_film_memory_get(const cf_film *film, double *values)
 {
-    if (film->type->memory_get)
+    if (film->type->memory_get && cf_film_memory_size(film) > 0)
         film->type->memory_get(film->state, values);
 }
 

@@ -467,6 +467,47 @@ static cf_status fvm_fields(const void *state, const double **pressure,
     return CF_OK;
 }
 
+/* The JFO memory, to save and continue a run: the accepted film fraction
+ * and the accepted node sets (they warm-start the next solve), n values
+ * each.  Gümbel and Reynolds keep none. */
+static size_t fvm_memory_size(const void *state)
+{
+    const fvm_state *s = state;
+    return s->opt.cavitation == CF_CAVITATION_JFO ? 2 * (size_t)s->n : 0;
+}
+
+static void fvm_memory_get(const void *state, double *values)
+{
+    const fvm_state *s = state;
+    for (int k = 0; k < s->n; ++k) {
+        values[k] = s->theta_acc[k];
+        values[s->n + k] = (double)s->set_acc[k];
+    }
+}
+
+static cf_status fvm_memory_set(void *state, const double *values, cf_error *err)
+{
+    fvm_state *s = state;
+    for (int k = 0; k < s->n; ++k) {
+        double theta = values[k], set = values[s->n + k];
+        if (!(theta >= 0.0 && theta <= 1.0))
+            return cf_error_set(err, CF_ERR_INVALID, "saved film fraction %g at cell %d: "
+                                "expected a fraction in [0, 1]", theta, k);
+        if (set != FVM_FULL && set != FVM_CAVITATED && set != FVM_SUPPLY)
+            return cf_error_set(err, CF_ERR_INVALID, "saved film state %g at cell %d: "
+                                "expected full, cavitated or supply", set, k);
+        if ((set == FVM_SUPPLY) != (s->supply && s->supply[k]))
+            return cf_error_set(err, CF_ERR_INVALID, "saved film state at cell %d does not "
+                                "match this bearing's supply feature", k);
+    }
+    for (int k = 0; k < s->n; ++k) {
+        s->theta_acc[k] = values[k];
+        s->set_acc[k] = (unsigned char)values[s->n + k];
+    }
+    s->solved = 0;
+    return CF_OK;
+}
+
 static const cf_film_type fvm_type = {
     .name = "fvm",
     .alloc = fvm_alloc,
@@ -474,6 +515,9 @@ static const cf_film_type fvm_type = {
     .accept = fvm_accept,
     .fields = fvm_fields,
     .free = fvm_free,
+    .memory_size = fvm_memory_size,
+    .memory_get = fvm_memory_get,
+    .memory_set = fvm_memory_set,
 };
 
 const cf_film_type *const cf_film_fvm = &fvm_type;

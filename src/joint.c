@@ -88,6 +88,15 @@ cf_status cf_joint_create(const cf_mechanism *mechanism, const cf_drive *drive,
         status = cf_ideal_set_pin_eccentricity(j->rigid, options->initial_eccentricity, err);
     if (status == CF_OK)
         status = cf_film_create(film_type, bearing, film_options, &j->film, err);
+    if (status == CF_OK && (j->memory_size = cf_film_memory_size(j->film)) > 0) {
+        /* Every run from t = 0 starts from the film as created, whatever
+         * an earlier run left in it. */
+        j->initial_memory = malloc(j->memory_size * sizeof *j->initial_memory);
+        if (!j->initial_memory)
+            status = cf_error_set(err, CF_ERR_NOMEM, "out of memory for the film's state");
+        else
+            cf_film_memory_get(j->film, j->initial_memory);
+    }
     if (status != CF_OK) {
         cf_joint_free(j);
         return status;
@@ -104,6 +113,7 @@ void cf_joint_free(cf_joint *joint)
     cf_ideal_free(joint->rigid);
     cf_run_state_free(joint->start);
     cf_run_state_free(joint->final);
+    free(joint->initial_memory);
     free(joint);
 }
 
@@ -161,6 +171,20 @@ void cf_joint_attach_fields(cf_joint *j, cf_joint_sample *s)
     }
 }
 
+/* The film's time step: the time since its accepted state.  For a film
+ * with memory dt = 0 asks for the steady problem, which only the start of
+ * a run wants; a sample at the accepted instant itself (the last row of an
+ * interrupted run, the first of a continued one) re-solves the last
+ * accepted step's length instead, so its film quantities are those one
+ * step on: the state of the film at an accepted instant is not kept. */
+static double film_dt(const cf_joint *j, double t)
+{
+    double dt = fmax(0.0, t - j->film_accepted_t);
+    if (dt == 0.0 && j->memory_size > 0 && j->film_last_dt > 0.0)
+        dt = j->film_last_dt;
+    return dt;
+}
+
 cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
                                    cf_joint_sample *s, double *e_ddot, cf_error *err)
 {
@@ -199,8 +223,7 @@ cf_status cf_joint_eval_lubricated(cf_joint *j, double t, const double *y,
     s->e_dot[1] = y[5];
 
     cf_film_input in = {.e = {s->e[0], s->e[1]}, .e_dot = {s->e_dot[0], s->e_dot[1]},
-                        .journal_speed = phi_dot,
-                        .dt = fmax(0.0, t - j->film_accepted_t)};
+                        .journal_speed = phi_dot, .dt = film_dt(j, t)};
     status = cf_film_solve(j->film, &in, &j->film_result, err);
     if (status != CF_OK)
         return status;

@@ -29,8 +29,11 @@ struct cf_joint {
     cf_ideal *rigid;            /* prescribed motion; contact mode (pin at e*) */
     double contact_e[2];        /* e* of the current contact */
     double film_accepted_t;     /* time of the film's accepted state */
+    double film_last_dt;        /* length of the last accepted film step */
     cf_film_result film_result; /* of the last solve */
     cf_run_state *start, *final;/* restart: where the next run starts, the last ended */
+    double *initial_memory;     /* the film's memory as created (a fresh run's) */
+    size_t memory_size;
     /* The last lubricated evaluation: CVODES asks for the right-hand side,
      * the quadratures and the roots at the same (t, y), and each would
      * otherwise solve the film again. */

@@ -524,6 +524,7 @@ static cf_status start_run(run *r, cf_error *err)
     r->contact_setup.roots = contact_roots;
 
     j->film_accepted_t = sv ? sv[ST_FILM_ACCEPTED_T] : r->t0;
+    j->film_last_dt = sv ? sv[ST_FILM_LAST_DT] : 0.0;
     cf_joint_forget(j);
     r->in = r->e.in = r->mode == CF_MODE_LUBRICATED ? &r->lub : &r->contact;
     r->contact_since = r->t0;
@@ -533,6 +534,8 @@ static cf_status start_run(run *r, cf_error *err)
                                     r->t0, y, q, err);
     if (status == CF_OK && isfinite(r->stop))
         status = cf_integrator_stop_time(r->in, r->stop, err);
+    if (status == CF_OK && !sv && j->memory_size > 0)
+        status = cf_film_memory_set(j->film, j->initial_memory, j->memory_size, err);
     if (status == CF_OK && !sv && cf_film_has_memory(j->film)) {
         cf_joint_sample s;   /* the film starts in its steady state */
         status = cf_joint_eval_lubricated(j, r->t0, y, &s, NULL, err);
@@ -702,6 +705,7 @@ static cf_status accept_step(run *r, double t, cf_error *err)
         track_extremes(&r->local, &r->cycle, &s);
     if (status == CF_OK && memory) {
         status = cf_film_accept(j->film);
+        j->film_last_dt = t - j->film_accepted_t;
         j->film_accepted_t = t;
         cf_joint_forget(j);
     }
@@ -733,6 +737,7 @@ static void keep_final_state(run *r, double t_end)
     memcpy(v + ST_WORK, q_end, sizeof q_end);
     v[ST_ENERGY_SWITCHES] = r->e.energy_switches;
     v[ST_FILM_ACCEPTED_T] = j->film_accepted_t;
+    v[ST_FILM_LAST_DT] = j->film_last_dt;
     v[ST_HOLD_UNTIL] = r->d.hold_until;
     v[ST_EPS_THRESHOLD] = r->d.eps_threshold;
     v[ST_THETA_END] = r->d.theta_end;

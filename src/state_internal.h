@@ -29,6 +29,7 @@ enum {
     ST_CYCLE_MIN_H = ST_STEADY_PREVIOUS + 4,
     ST_CYCLE_MAX_P,
     ST_GRID_NEXT,
+    ST_FILM_LAST_DT,                   /* the last accepted film step */
     ST_FILM_COUNT,
     ST_FIXED                           /* number of fixed fields; film memory follows */
 };

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/state_internal.h"
 #include "check.h"
 
 static const double rpm = 2.0 * CF_PI / 60.0;
@@ -244,6 +245,81 @@ static void extend_run(void)
     cf_ideal_free(model);
 }
 
+/* The mass-conserving film's memory crosses the restart: continuing from
+ * the saved film fraction matches the uninterrupted run, while continuing
+ * from the same state with the film made full again does not. */
+static void jfo_memory(void)
+{
+    cf_mechanism m;
+    cf_mechanism_case_a(&m);
+    cf_drive speed = {.type = CF_DRIVE_SPEED, .speed = 5000 * rpm};
+    cf_load load = {.type = CF_LOAD_NONE};
+    cf_bearing pin = {.radius = 9.5e-3, .length = 40e-3, .clearance = 0.5e-3,
+                      .viscosity = 0.4};
+    cf_film_options fo;
+    cf_film_options_default(&fo);
+    fo.cavitation = CF_CAVITATION_JFO;
+    fo.n_alpha = 36;
+    fo.n_z = 12;
+    cf_joint_options jo;
+    cf_joint_options_default(&jo);
+    cf_joint *j;
+    cf_error err;
+    CHECK(cf_joint_create(&m, &speed, &load, &pin, cf_film_fvm, &fo, &jo, &j, &err) == CF_OK);
+    cf_run_options o;
+    cf_run_options_default(&o);
+    o.revolutions = 0.25;
+    o.rtol = 1e-8;
+    static record whole, first, rest, refilled;
+    CHECK(cf_joint_run(j, &o, keep_joint, &whole, NULL, NULL, NULL, NULL, NULL, NULL, &err) ==
+          CF_OK);
+    first.stop_after = 40.0 * CF_PI / 180.0;
+    CHECK(cf_joint_run(j, &o, keep_joint, &first, NULL, NULL, stop_at_angle, &first, NULL,
+                       NULL, &err) == CF_INTERRUPTED);
+    cf_run_state *state = cf_joint_final_state(j);
+    size_t n;
+    const double *v = cf_run_state_values(state, &n);
+    size_t memory = (size_t)v[ST_FILM_COUNT];
+    CHECK(memory > 0 && n == ST_FIXED + memory);
+    CHECK(cf_joint_set_start(j, state, &err) == CF_OK);
+    CHECK(cf_joint_run(j, &o, keep_joint, &rest, NULL, NULL, NULL, NULL, NULL, NULL, &err) ==
+          CF_OK);
+    double w_omega, w_e, w_theta;
+    compare(&whole, &first, &rest, &w_omega, &w_e, &w_theta);
+
+    /* The same state, the film full again (fraction 1, every cell full). */
+    double *copy = malloc(n * sizeof *copy);
+    memcpy(copy, v, n * sizeof *copy);
+    int cavitated = 0;
+    for (size_t k = 0; k < memory / 2; ++k) {
+        cavitated += copy[ST_FIXED + k] < 1.0;
+        copy[ST_FIXED + k] = 1.0;
+        copy[ST_FIXED + memory / 2 + k] = 0.0;
+    }
+    cf_run_state *full;
+    CHECK(cf_run_state_from_values(copy, n, &full, &err) == CF_OK);
+    CHECK(cf_joint_set_start(j, full, &err) == CF_OK);
+    CHECK(cf_joint_run(j, &o, keep_joint, &refilled, NULL, NULL, NULL, NULL, NULL, NULL, &err) ==
+          CF_OK);
+    double r_omega, r_e, r_theta;
+    compare(&whole, &first, &refilled, &r_omega, &r_e, &r_theta);
+    printf("JFO restart at 40 deg (%d of %zu cells cavitated): eccentricity ratio within "
+           "%.2g of the uninterrupted run; %.2g with the film refilled\n", cavitated,
+           memory / 2, w_e, r_e);
+    CHECK(cavitated > 0);
+    /* The film fraction is stepped over CVODE's own steps (docs/hybrid.md),
+     * so a run's film depends on its step sequence to first order, and a
+     * restart changes the sequence: the continued run agrees with the
+     * uninterrupted one to the size of that dependence (rtol 1e-8 -> 1e-9
+     * moves eps by 3e-4 on this case), not to the tolerance. */
+    CHECK(w_e <= 1e-3);
+    CHECK(r_e > 10 * w_e);
+    cf_run_state_free(full);
+    cf_run_state_free(state);
+    free(copy);
+    cf_joint_free(j);
+}
+
 static void bad_flat_forms(void)
 {
     double junk[40] = {0};
@@ -259,6 +335,7 @@ int main(void)
     ideal_restart();
     joint_restart();
     extend_run();
+    jfo_memory();
     bad_flat_forms();
     return check_finish("test_restart");
 }
