@@ -37,8 +37,8 @@ fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/crankfilm-bench-sweep.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-cp examples/case-a.ini "$tmp/case-a-short.ini"
-sed 's/^model = short/model = fvm/' examples/case-a.ini >"$tmp/case-a-fvm.ini"
+sed 's/^model = fvm/model = short/' examples/case-a.ini >"$tmp/case-a-short.ini"
+cp examples/case-a.ini "$tmp/case-a-fvm.ini"
 grep -q '^model = fvm' "$tmp/case-a-fvm.ini" || { echo "bench_sweep.sh: no [film] model line to change" >&2; exit 1; }
 
 echo "date:    $(date -u '+%Y-%m-%d %H:%M UTC')"

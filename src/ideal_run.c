@@ -111,6 +111,7 @@ typedef struct {
     void *sample_user;
     long samples;
     double last_t;            /* time of the last emitted sample */
+    double last_theta;        /* and its crank angle (exact on an angle grid) */
 } emitter;
 
 /* Emits the sample at (t, y, work integrals q); theta_exact (when finite)
@@ -133,6 +134,7 @@ static cf_status emit_state(emitter *e, double t, const double *y, const double 
     s.work_damping = q[QUAD_DAMPING];
     s.work_load = q[QUAD_LOAD];
     e->last_t = t;
+    e->last_theta = theta;
     ++e->samples;
     if (e->on_sample && e->on_sample(&s, e->sample_user))
         return cf_error_set(err, CF_STOPPED_BY_CALLER,
@@ -358,6 +360,9 @@ cf_status cf_ideal_run(cf_ideal *model, const cf_run_options *options,
         }
         if (run.prescribed)
             y_end[1] = 0.0;
+        /* Continue from the exact angle the last row was emitted at. */
+        if (e.samples > 0 && e.last_t == t_end)
+            y_end[0] = e.last_theta;
         v[ST_T] = t_end;
         v[ST_THETA0] = theta0;
         v[ST_Y] = y_end[0];

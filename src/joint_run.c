@@ -332,7 +332,7 @@ typedef struct {
     cf_joint_sample_fn on_sample;
     void *user;
     double energy_switches;
-    double last_t;
+    double last_t, last_theta;   /* of the last emitted sample (its angle exact) */
     long samples;
     cf_joint_stats *stats;
     cycle_extremes *cycle;
@@ -361,6 +361,7 @@ static cf_status emit(emitter *e, cf_joint_mode mode, double t, const double *y,
     s.energy_switches = e->energy_switches;
     track_extremes(e->stats, e->cycle, &s);
     e->last_t = t;
+    e->last_theta = yy[0];
     ++e->samples;
     if (e->on_sample && e->on_sample(&s, e->user))
         return cf_error_set(err, CF_STOPPED_BY_CALLER,
@@ -728,6 +729,11 @@ static void keep_final_state(run *r, double t_end)
     if (r->mode == CF_MODE_CONTACT)
         for (int i = CONTACT_STATES; i < LUB_STATES; ++i)
             y_end[i] = 0.0;
+    /* A run that ended on a grid angle or its end angle emitted the exact
+     * angle: continue from the same one, so the continued first row is the
+     * saved last row to the digit. */
+    if (r->e.samples > 0 && r->e.last_t == t_end)
+        y_end[0] = r->e.last_theta;
     v[ST_T] = t_end;
     v[ST_THETA0] = r->d.theta0;
     v[ST_MODE] = (double)r->mode;

@@ -93,7 +93,8 @@ for case in a a07; do
   s=$out/summary.json
   check "$case: status completed" test "$(jq -r .status "$s")" = completed
   check "$case: stopped_in null" test "$(jq -r .stopped_in "$s")" = null
-  check "$case: model hybrid, film short" test "$(jq -r '.joint.model + " " + .joint.film.model' "$s")" = "hybrid short"
+  film=$(awk '/^\[/ { in_film = ($0 ~ /^\[film\]/) } in_film && /^model *=/ { sub(/^model *= */, ""); sub(/[ ;].*/, ""); print; exit }' "$tmp/$case.ini")
+  check "$case: model hybrid, film $film as in the case file" test "$(jq -r '.joint.model + " " + .joint.film.model' "$s")" = "hybrid $film"
   for key in .results.film.h_min.min_m .results.film.h_min.theta_deg .results.film.p_max.peak_Pa \
              .results.film.p_max.theta_deg .results.contact.fraction .results.switches.count \
              .results.friction.per_revolution_J .results.friction.last_revolution.energy_J \

@@ -34,7 +34,8 @@ lub=$tmp/lub.ini
 sed -e 's/^model = hybrid/model = lubricated/' -e '/^critical_eccentricity/d' \
     -e 's/^revolutions = .*/revolutions = 1/' -e 's/^until = .*/revolutions = 1/' \
     -e '/^max_revolutions/d' -e '/^steady_tolerance/d' -e 's/^fields = yes/fields = no/' \
-    -e '/^snapshots/d' -e '/^grid = /d' "$src/examples/case-a.ini" >"$lub"
+    -e '/^snapshots/d' -e '/^grid = /d' -e 's/^model = fvm/model = short/' \
+    "$src/examples/case-a.ini" >"$lub"
 "$bin" check "$lub" >/dev/null 2>&1 || fail "the test's case file is valid"
 
 # Column NAME's index in a CSV header (1-based), 0 if absent.

@@ -37,7 +37,8 @@ mpirun_=("$mpiexec" --allow-run-as-root --oversubscribe -np 2)
 case_ini=$tmp/case.ini
 sed -e 's/^revolutions = .*/revolutions = 1/' -e 's/^until = .*/revolutions = 1/' \
     -e '/^max_revolutions/d' -e '/^steady_tolerance/d' -e 's/^fields = yes/fields = no/' \
-    -e '/^snapshots/d' -e '/^grid = /d' "$src/examples/case-a.ini" >"$case_ini"
+    -e '/^snapshots/d' -e '/^grid = /d' -e 's/^model = fvm/model = short/' \
+    "$src/examples/case-a.ini" >"$case_ini"
 # 3 x 2 = 6 cases, two of them invalid (viscosity 0).
 vary=(--vary bearing.viscosity=0,0.1Pa.s,0.4Pa.s --vary bearing.clearance=0.3mm,0.5mm)
 

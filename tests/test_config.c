@@ -570,7 +570,7 @@ static void reference_case_b(void)
     CHECK_NEAR(c->bearing.length, 12e-3, 1e-18);
     CHECK_NEAR(c->bearing.clearance, 5e-6, 1e-21);
     CHECK_NEAR(c->bearing.viscosity, 0.01, 1e-18);
-    CHECK(c->film_type != NULL && strcmp(c->film_type->name, "short") == 0);
+    CHECK(c->film_type != NULL && strcmp(c->film_type->name, "fvm") == 0);
     cf_case_free(c);
 }
 
