@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sweep throughput (bench/README.md, "sweep"): cases per minute of
 # `crankfilm sweep` on 1 and 2 cores (-j 1, -j 2) for a sweep of reference
-# case A (examples/case-a.ini as it is: hybrid, 3 revolutions, fields) with
-# the short-bearing film and with the finite-length fvm film.
+# case A (examples/case-a.ini as it is: hybrid, until = steady, fields)
+# over the pin's clearance, with the short-bearing film and with the
+# finite-length fvm film (--vary film.model=short or fvm, one value).
 #
 #   bench/bench_sweep.sh [--cases-short N] [--cases-fvm N] [--jobs "1 2"] [--repeats K]
 #
@@ -10,7 +11,8 @@
 # prints the machine, then one row per film and -j: the cases, the sweep's
 # own rate (cases run / wall time of the running, as the sweep prints it)
 # and the whole command's (with loading, the table and the plots), the
-# best of K repeats (default 3: the machine may be busy with other work).
+# best of K repeats (default 3: the machine may be busy with other work),
+# and the mean revolutions a case ran to its steady state.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -37,19 +39,18 @@ fi
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/crankfilm-bench-sweep.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-sed 's/^model = fvm/model = short/' examples/case-a.ini >"$tmp/case-a-short.ini"
-cp examples/case-a.ini "$tmp/case-a-fvm.ini"
-grep -q '^model = fvm' "$tmp/case-a-fvm.ini" || { echo "bench_sweep.sh: no [film] model line to change" >&2; exit 1; }
 
 echo "date:    $(date -u '+%Y-%m-%d %H:%M UTC')"
 echo "cpu:     $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -n 1)"
 echo "cores:   $(nproc)"
 echo "commit:  $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
 echo "cc:      $(cc --version | head -n 1)"
-echo "case:    examples/case-a.ini (hybrid, 3 revolutions, fields = yes), --vary bearing.clearance=0.3mm..0.6mm:N"
+echo "case:    examples/case-a.ini as it is, --vary film.model=FILM --vary bearing.clearance=0.3mm..0.6mm:N"
 echo
-printf '| %-6s | %5s | %2s | %16s | %18s | %12s |\n' film cases j "sweep cases/min" "command cases/min" "s per case"
-printf '|%s|%s|%s|%s|%s|%s|\n' "--------" "------:" "---:" "-----------------:" "-------------------:" "-------------:"
+printf '| %-6s | %5s | %2s | %8s | %16s | %18s | %12s |\n' film cases j "revs/case" "sweep cases/min" \
+    "command cases/min" "s per case"
+printf '|%s|%s|%s|%s|%s|%s|%s|\n' "--------" "------:" "---:" "----------:" "-----------------:" \
+    "-------------------:" "-------------:"
 for film in short fvm; do
   n=$cases_short
   [ "$film" = fvm ] && n=$cases_fvm
@@ -60,7 +61,8 @@ for film in short fvm; do
       out=$tmp/$film-$j
       rm -rf "$out"
       t0=$(date +%s.%N)
-      "$bin" sweep "$tmp/case-a-$film.ini" --vary "bearing.clearance=0.3mm..0.6mm:$n" -o "$out" -j "$j" \
+      "$bin" sweep examples/case-a.ini --vary "film.model=$film" --vary "bearing.clearance=0.3mm..0.6mm:$n" \
+          -o "$out" -j "$j" \
           >"$tmp/out.txt" 2>"$tmp/err.txt" || { cat "$tmp/err.txt" >&2; exit 1; }
       t1=$(date +%s.%N)
       rate=$(sed -n 's/.*cases run in .* s (\([0-9.e+]*\) cases per minute).*/\1/p' "$tmp/out.txt")
@@ -68,7 +70,10 @@ for film in short fvm; do
       best_wall=$(awk -v a="$best_wall" -v b="$(awk -v t0="$t0" -v t1="$t1" 'BEGIN { print t1 - t0 }')" \
                   'BEGIN { print (b < a ? b : a) }')
     done
-    awk -v film="$film" -v n="$n" -v j="$j" -v rate="$best_rate" -v w="$best_wall" 'BEGIN {
-        printf "| %-6s | %5d | %2d | %16.1f | %18.1f | %12.3f |\n", film, n, j, rate, 60 * n / w, 60 / rate }'
+    c=$(head -n 1 "$out/sweep.csv" | tr ',' '\n' | grep -nx 'revolutions \[1\]' | cut -d: -f1)
+    revs=$(awk -F, -v c="$c" 'NR > 1 { s += $c; n++ } END { print (n ? s / n : 0) }' "$out/sweep.csv")
+    awk -v film="$film" -v n="$n" -v j="$j" -v revs="$revs" -v rate="$best_rate" -v w="$best_wall" 'BEGIN {
+        printf "| %-6s | %5d | %2d | %8.2f | %16.1f | %18.1f | %12.3f |\n", film, n, j, revs, rate, 60 * n / w,
+               60 / rate }'
   done
 done
