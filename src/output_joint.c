@@ -397,6 +397,7 @@ void cf_joint_summary_add_pair(cf_joint_summary *m, const cf_joint_sample *s, co
 
     if (index == 0) {
         m->acc.theta0 = m->acc.has_origin ? m->acc.origin : s->theta;
+        m->acc.theta_first = s->theta;
         m->acc.work_film0 = s->work_film;
         m->acc.work_drive0 = s->work_drive;
         m->acc.t0 = s->t;
@@ -495,7 +496,9 @@ void cf_joint_summary_finish(cf_joint_summary *m)
     if (m->mechanism.samples == 0)
         return;
     double duration = m->acc.last_t - m->acc.t0;
-    double revolutions = (m->acc.last_theta - m->acc.theta0) / (2 * CF_PI);
+    /* Revolutions of the samples summarized (the span's own, not counted
+     * from the run's origin, which a summary of the last revolution has). */
+    double revolutions = (m->acc.last_theta - m->acc.theta_first) / (2 * CF_PI);
     m->friction_energy_run = m->acc.last_work_film - m->acc.work_film0;
     m->friction_power_mean = duration > 0 ? m->friction_energy_run / duration : NAN;
     m->friction_per_revolution = revolutions > 0 ? m->friction_energy_run / revolutions : NAN;

@@ -130,6 +130,7 @@ typedef struct {
     /* Working state: read the fields above instead. */
     struct {
         double theta0, work_film0, work_drive0, t0;
+        double theta_first;    /* the first sample's angle (theta0 may be the run's origin) */
         long revolution;
         double rev_t_start, rev_work_film_start;
         cf_comparison compare_revolution;   /* the revolution under way */
