@@ -74,9 +74,15 @@ first_row() { sed -n 2p "$1"; }
 last_row() { tail -n 1 "$1"; }
 
 # The example's end keys (until = steady, or revolutions) become revolutions = N.
+# The film is pinned to the short bearing: these checks are of the restart's
+# mechanics, and with the case's fvm film the hybrid joint switches and
+# chatters often enough that a Ctrl-C landing next to an impact moves the
+# continued run's event times by the integrator's tolerance, which a
+# sample beside an impact turns into a 1e-6 difference of x_ddot
+# (tests/test_restart.c restarts the fvm film, with JFO's memory).
 ends() {
   sed -e "s/^until *=.*/revolutions = $2/" -e "s/^revolutions *=.*/revolutions = $2/" -e '/^max_revolutions/d' \
-      -e '/^steady_tolerance/d' "$1"
+      -e '/^steady_tolerance/d' -e 's/^model = fvm/model = short/' "$1"
 }
 ends "$src/examples/case-a.ini" 1 >"$tmp/a1.ini"
 ends "$src/examples/case-a.ini" 2 >"$tmp/a2.ini"
