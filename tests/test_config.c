@@ -520,8 +520,9 @@ static void reference_case_a(void)
     CHECK(c->film.cavitation == CF_CAVITATION_GUMBEL && c->film.n_alpha == 72 && c->film.n_z == 24);
     CHECK(c->film.supply.enabled == 0 && c->film.store_fields == 1);
     CHECK(c->fields.enabled == 1 && c->fields.n_snapshots == 4);
-    CHECK_NEAR(c->fields.snapshots[1], PI / 2, 1e-15);
-    CHECK_NEAR(c->fields.snapshots[3], 1.5 * PI, 1e-15);
+    /* snapshots = 65 deg, 95 deg, 130 deg, 315 deg */
+    CHECK_NEAR(c->fields.snapshots[1], 95.0 * PI / 180.0, 1e-15);
+    CHECK_NEAR(c->fields.snapshots[3], 315.0 * PI / 180.0, 1e-15);
     cf_case_free(c);
 
     /* The ideal-only variant: the same mechanism, no joint. */
