@@ -40,40 +40,63 @@ static double midplane_shape(const cf_line_of_centres *loc, double x)
     return (loc->squeeze * cos(x) - loc->rotation * sin(x)) / (w * w * w);
 }
 
-/* Largest mid-plane pressure on the arc (a, b): sample, then golden-section
- * search around the best sample (the shape has one maximum on the arc). */
+/* Numerator of d(shape)/dx: (-squeeze sin - rotation cos) w
+ * - 3 eps sin (squeeze cos - rotation sin); it falls through zero at the
+ * maximum. */
+static double shape_slope(const cf_line_of_centres *loc, double x)
+{
+    double sx = sin(x), cx = cos(x), w = 1.0 - loc->eps * cx;
+    return (-loc->squeeze * sx - loc->rotation * cx) * w -
+           3.0 * loc->eps * sx * (loc->squeeze * cx - loc->rotation * sx);
+}
+
+/* Largest mid-plane pressure on the arc (a, b), where the shape is zero at
+ * both ends and has one maximum: bracket it with a few samples, then find
+ * the zero of the slope by the Illinois method (a smooth zero crossing,
+ * located to rounding, where a search on the flat maximum itself would
+ * stop at sqrt(rounding)). */
 static double arc_maximum(const cf_line_of_centres *loc, double a, double b, double *where)
 {
-    enum { SAMPLES = 64 };
+    enum { SAMPLES = 16 };
     double best = a, best_value = -INFINITY, step = (b - a) / SAMPLES;
-    for (int i = 0; i <= SAMPLES; ++i) {
+    for (int i = 1; i < SAMPLES; ++i) {
         double x = a + i * step, v = midplane_shape(loc, x);
         if (v > best_value) {
             best_value = v;
             best = x;
         }
     }
-    double lo = fmax(a, best - step), hi = fmin(b, best + step);
-    const double golden = 0.5 * (sqrt(5.0) - 1.0);
-    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-    double f1 = midplane_shape(loc, x1), f2 = midplane_shape(loc, x2);
-    for (int iter = 0; iter < 200 && hi - lo > 1e-13; ++iter) {
-        if (f1 < f2) {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + golden * (hi - lo);
-            f2 = midplane_shape(loc, x2);
+    double lo = best - step, hi = best + step;
+    double flo = shape_slope(loc, lo), fhi = shape_slope(loc, hi);
+    if (!(flo > 0.0 && fhi < 0.0)) {   /* not bracketed: keep the best sample */
+        *where = best;
+        return best_value;
+    }
+    int side = 0;
+    double x = best;
+    for (int iter = 0; iter < 100 && hi - lo > 4e-16 * (fabs(hi) + 1.0); ++iter) {
+        x = hi - fhi * (hi - lo) / (fhi - flo);
+        if (!(x > lo && x < hi))
+            x = 0.5 * (lo + hi);
+        double fx = shape_slope(loc, x);
+        if (fx == 0.0)
+            break;
+        if (fx > 0.0) {
+            lo = x;
+            flo = fx;
+            if (side == -1)
+                fhi *= 0.5;
+            side = -1;
         } else {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - golden * (hi - lo);
-            f1 = midplane_shape(loc, x1);
+            hi = x;
+            fhi = fx;
+            if (side == +1)
+                flo *= 0.5;
+            side = +1;
         }
     }
-    *where = 0.5 * (lo + hi);
-    double v = midplane_shape(loc, *where);
+    *where = x;
+    double v = midplane_shape(loc, x);
     return v > best_value ? v : best_value;
 }
 
