@@ -131,6 +131,22 @@ FILE *cf_atomic_stream(cf_atomic_file *file) { return file->stream; }
 const char *cf_atomic_path(const cf_atomic_file *file) { return file->path; }
 const char *cf_atomic_partial_path(const cf_atomic_file *file) { return file->partial; }
 
+cf_status cf_atomic_write(const char *directory, const char *name, const void *data,
+                          size_t size, cf_error *err)
+{
+    cf_atomic_file *f;
+    cf_status st = cf_atomic_open(directory, name, &f, err);
+    if (st != CF_OK)
+        return st;
+    if (fwrite(data, 1, size, cf_atomic_stream(f)) != size) {
+        st = cf_error_set(err, CF_ERR_IO, "writing %s failed: %s", cf_atomic_partial_path(f),
+                          strerror(errno ? errno : EIO));
+        cf_atomic_discard(f);
+        return st;
+    }
+    return cf_atomic_commit(f, err);
+}
+
 cf_status cf_atomic_commit(cf_atomic_file *file, cf_error *err)
 {
     cf_status st = CF_OK;

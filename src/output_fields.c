@@ -23,6 +23,7 @@
 
 #include "crankfilm/mechanism.h"   /* CF_PI */
 #include "crankfilm/version.h"
+#include "output_internal.h"
 
 #define CF_DEG (180.0 / CF_PI)
 #define CF_TWO_PI (2.0 * CF_PI)
@@ -607,17 +608,7 @@ cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *r, const cf_fiel
         return h.status != CF_OK ? h.status : cf_error_set(err, CF_ERR_IO, "building %s failed (HDF5)", name);
     }
 
-    cf_atomic_file *f;
-    cf_status st = cf_atomic_open(directory, name, &f, err);
-    if (st == CF_OK) {
-        if (fwrite(image, 1, (size_t)size, cf_atomic_stream(f)) != (size_t)size) {
-            st = cf_error_set(err, CF_ERR_IO, "writing %s failed: %s", cf_atomic_partial_path(f),
-                              strerror(errno ? errno : EIO));
-            cf_atomic_discard(f);
-        } else {
-            st = cf_atomic_commit(f, err);
-        }
-    }
+    cf_status st = cf_atomic_write(directory, name, image, (size_t)size, err);
     free(image);
     return st;
 }

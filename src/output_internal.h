@@ -10,6 +10,12 @@
 #include <cjson/cJSON.h>
 #include "crankfilm/output.h"
 
+/* Writes a whole file's bytes through an atomic file (DIR/NAME.partial,
+ * renamed when complete; removed on failure): the HDF5 files are built in
+ * memory and land this way. */
+cf_status cf_atomic_write(const char *directory, const char *name, const void *data,
+                          size_t size, cf_error *err);
+
 /* A number (null when not finite), a string (null when NULL), a count. */
 int cf_json_number(cJSON *obj, const char *key, double value);
 int cf_json_string(cJSON *obj, const char *key, const char *value);

@@ -29,6 +29,7 @@
 #include "crankfilm/mechanism.h"   /* CF_PI */
 #include "crankfilm/output.h"
 #include "crankfilm/version.h"
+#include "output_internal.h"
 
 #define STATE_FORMAT "crankfilm run state"
 #define STATE_FORMAT_VERSION 1
@@ -203,17 +204,7 @@ cf_status cf_state_file_write(const cf_state_file *contents, const char *directo
         return h.status != CF_OK ? h.status : cf_error_set(err, CF_ERR_IO, "building %s failed (HDF5)", name);
     }
 
-    cf_atomic_file *f;
-    cf_status st = cf_atomic_open(directory, name, &f, err);
-    if (st == CF_OK) {
-        if (fwrite(image, 1, (size_t)size, cf_atomic_stream(f)) != (size_t)size) {
-            st = cf_error_set(err, CF_ERR_IO, "writing %s failed: %s", cf_atomic_partial_path(f),
-                              strerror(errno ? errno : EIO));
-            cf_atomic_discard(f);
-        } else {
-            st = cf_atomic_commit(f, err);
-        }
-    }
+    cf_status st = cf_atomic_write(directory, name, image, (size_t)size, err);
     free(image);
     return st;
 }
