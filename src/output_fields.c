@@ -23,6 +23,7 @@
 
 #include "crankfilm/mechanism.h"   /* CF_PI */
 #include "crankfilm/version.h"
+#include "output_h5.h"
 #include "output_internal.h"
 
 #define CF_DEG (180.0 / CF_PI)
@@ -328,52 +329,8 @@ static double wrap_deg(double theta)
 
 /* ------------------------------------------------------------------ HDF5 */
 
-typedef struct {
-    const char *path;     /* for messages */
-    cf_error *err;
-    cf_status status;
-} h5_context;
-
-static int h5_fail(h5_context *h, const char *what)
-{
-    if (h->status == CF_OK)
-        h->status = cf_error_set(h->err, CF_ERR_IO, "writing %s failed: HDF5 could not %s", h->path, what);
-    return -1;
-}
-
-/* A variable-length UTF-8 string attribute: h5py reads it as str,
- * MATLAB's h5readatt as char. */
-static int h5_string_attribute(h5_context *h, hid_t object, const char *name, const char *value)
-{
-    hid_t type = H5Tcopy(H5T_C_S1), space = -1, attr = -1;
-    int ok = type >= 0 && H5Tset_size(type, H5T_VARIABLE) >= 0 && H5Tset_cset(type, H5T_CSET_UTF8) >= 0;
-    if (ok)
-        ok = (space = H5Screate(H5S_SCALAR)) >= 0;
-    if (ok)
-        ok = (attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0;
-    if (ok)
-        ok = H5Awrite(attr, type, &value) >= 0;
-    if (attr >= 0 && H5Aclose(attr) < 0)
-        ok = 0;
-    if (space >= 0)
-        H5Sclose(space);
-    if (type >= 0)
-        H5Tclose(type);
-    return ok ? 0 : h5_fail(h, "write an attribute");
-}
-
-static int h5_double_attribute(h5_context *h, hid_t object, const char *name, double value)
-{
-    hid_t space = H5Screate(H5S_SCALAR), attr = -1;
-    int ok = space >= 0 &&
-             (attr = H5Acreate2(object, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
-             H5Awrite(attr, H5T_NATIVE_DOUBLE, &value) >= 0;
-    if (attr >= 0 && H5Aclose(attr) < 0)
-        ok = 0;
-    if (space >= 0)
-        H5Sclose(space);
-    return ok ? 0 : h5_fail(h, "write an attribute");
-}
+/* h5_context, the shared attribute writers: output_h5.h. */
+static int h5_fail(h5_context *h, const char *what) { return cf_h5_write_fail(h, what); }
 
 /* A dataset of doubles (or ints) with its units and description. */
 static int h5_dataset(h5_context *h, hid_t group, const char *name, int rank, const hsize_t *dims,
@@ -391,8 +348,8 @@ static int h5_dataset(h5_context *h, hid_t group, const char *name, int rank, co
     if (ok && n > 0)
         ok = H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
     if (ok)
-        ok = h5_string_attribute(h, set, "units", units) == 0 &&
-             h5_string_attribute(h, set, "description", description) == 0;
+        ok = cf_h5_string_attribute(h, set, "units", units) == 0 &&
+             cf_h5_string_attribute(h, set, "description", description) == 0;
     if (set >= 0 && H5Dclose(set) < 0)
         ok = 0;
     if (space >= 0)
@@ -407,7 +364,7 @@ static hid_t h5_group(h5_context *h, hid_t file, const char *name, const char *d
         h5_fail(h, "create a group");
         return -1;
     }
-    if (h5_string_attribute(h, g, "description", description) != 0) {
+    if (cf_h5_string_attribute(h, g, "description", description) != 0) {
         H5Gclose(g);
         return -1;
     }
@@ -530,8 +487,8 @@ static int write_midplane(h5_context *h, hid_t file, const cf_field_recorder *r)
     hsize_t d1 = n, d2[2] = {n, na};
     const double *rows = n ? r->rows + r->first * na : NULL;
     double z = -0.5 * r->bearing.length + ((double)r->mid + 0.5) * r->bearing.length / (double)r->n_z;
-    ok = g >= 0 && h5_double_attribute(h, g, "z", z) == 0 &&
-         h5_string_attribute(h, g, "z_units", "m") == 0 &&
+    ok = g >= 0 && cf_h5_double_attribute(h, g, "z", z) == 0 &&
+         cf_h5_string_attribute(h, g, "z_units", "m") == 0 &&
          h5_dataset(h, g, "theta_deg", 1, &d1, theta, 0, "deg",
                     "crank angle of the sample, not wrapped (as theta_deg in timeseries.csv)") == 0 &&
          h5_dataset(h, g, "t", 1, &d1, t, 0, "s", "time of the sample") == 0 &&
@@ -577,17 +534,17 @@ cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *r, const cf_fiel
         if (!ok)
             h5_fail(&h, "create a file in memory");
         ok = ok &&
-             h5_string_attribute(&h, file, "description",
+             cf_h5_string_attribute(&h, file, "description",
                                  "crankfilm pressure fields of the rod-slider pin's oil film, last revolution") ==
                  0 &&
-             h5_string_attribute(&h, file, "crankfilm_version", cf_version()) == 0 &&
-             h5_string_attribute(&h, file, "film_model", info && info->film_model ? info->film_model : "") == 0 &&
-             h5_string_attribute(&h, file, "cavitation", info && info->cavitation ? info->cavitation : "") == 0 &&
-             h5_double_attribute(&h, file, "radius", r->bearing.radius) == 0 &&
-             h5_double_attribute(&h, file, "length", r->bearing.length) == 0 &&
-             h5_double_attribute(&h, file, "clearance", r->bearing.clearance) == 0 &&
-             h5_double_attribute(&h, file, "viscosity", r->bearing.viscosity) == 0 &&
-             h5_string_attribute(&h, file, "units",
+             cf_h5_string_attribute(&h, file, "crankfilm_version", cf_version()) == 0 &&
+             cf_h5_string_attribute(&h, file, "film_model", info && info->film_model ? info->film_model : "") == 0 &&
+             cf_h5_string_attribute(&h, file, "cavitation", info && info->cavitation ? info->cavitation : "") == 0 &&
+             cf_h5_double_attribute(&h, file, "radius", r->bearing.radius) == 0 &&
+             cf_h5_double_attribute(&h, file, "length", r->bearing.length) == 0 &&
+             cf_h5_double_attribute(&h, file, "clearance", r->bearing.clearance) == 0 &&
+             cf_h5_double_attribute(&h, file, "viscosity", r->bearing.viscosity) == 0 &&
+             cf_h5_string_attribute(&h, file, "units",
                                  "radius, length, clearance: m; viscosity: Pa s; each dataset has its own") == 0;
         ok = ok && write_grid(&h, file, r) == 0 && write_snapshots(&h, file, r) == 0 &&
              write_midplane(&h, file, r) == 0;

@@ -29,16 +29,11 @@
 #include "crankfilm/mechanism.h"   /* CF_PI */
 #include "crankfilm/output.h"
 #include "crankfilm/version.h"
+#include "output_h5.h"
 #include "output_internal.h"
 
 #define STATE_FORMAT "crankfilm run state"
 #define STATE_FORMAT_VERSION 1
-
-typedef struct {
-    const char *path;     /* for messages */
-    cf_error *err;
-    cf_status status;
-} h5_context;
 
 static int h5_fail(h5_context *h, cf_status status, const char *format, const char *what)
 {
@@ -47,60 +42,19 @@ static int h5_fail(h5_context *h, cf_status status, const char *format, const ch
     return -1;
 }
 
-static int write_fail(h5_context *h, const char *what)
-{
-    return h5_fail(h, CF_ERR_IO, "writing %s failed: HDF5 could not %s", what);
-}
-
-static hid_t string_type(void)
-{
-    hid_t type = H5Tcopy(H5T_C_S1);
-    if (type >= 0 && (H5Tset_size(type, H5T_VARIABLE) < 0 || H5Tset_cset(type, H5T_CSET_UTF8) < 0)) {
-        H5Tclose(type);
-        return -1;
-    }
-    return type;
-}
+static int write_fail(h5_context *h, const char *what) { return cf_h5_write_fail(h, what); }
 
 /* ------------------------------------------------------------- writing */
-
-static int put_string_attribute(h5_context *h, hid_t object, const char *name, const char *value)
-{
-    hid_t type = string_type(), space = -1, attr = -1;
-    int ok = type >= 0 && (space = H5Screate(H5S_SCALAR)) >= 0 &&
-             (attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
-             H5Awrite(attr, type, &value) >= 0;
-    if (attr >= 0 && H5Aclose(attr) < 0)
-        ok = 0;
-    if (space >= 0)
-        H5Sclose(space);
-    if (type >= 0)
-        H5Tclose(type);
-    return ok ? 0 : write_fail(h, "write an attribute");
-}
-
-static int put_double_attribute(h5_context *h, hid_t object, const char *name, double value)
-{
-    hid_t space = H5Screate(H5S_SCALAR), attr = -1;
-    int ok = space >= 0 &&
-             (attr = H5Acreate2(object, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
-             H5Awrite(attr, H5T_NATIVE_DOUBLE, &value) >= 0;
-    if (attr >= 0 && H5Aclose(attr) < 0)
-        ok = 0;
-    if (space >= 0)
-        H5Sclose(space);
-    return ok ? 0 : write_fail(h, "write an attribute");
-}
 
 static int put_string_dataset(h5_context *h, hid_t group, const char *name, const char *value,
                               const char *description)
 {
-    hid_t type = string_type(), space = -1, set = -1;
+    hid_t type = cf_h5_string_type(), space = -1, set = -1;
     int ok = type >= 0 && (space = H5Screate(H5S_SCALAR)) >= 0 &&
              (set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
              H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) >= 0;
     if (ok)
-        ok = put_string_attribute(h, set, "description", description) == 0;
+        ok = cf_h5_string_attribute(h, set, "description", description) == 0;
     if (set >= 0 && H5Dclose(set) < 0)
         ok = 0;
     if (space >= 0)
@@ -121,11 +75,11 @@ static int put_state(h5_context *h, hid_t file, const char *name, const cf_run_s
              (set = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
              H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) >= 0;
     if (ok)
-        ok = put_string_attribute(h, set, "description", description) == 0 &&
-             put_string_attribute(h, set, "units", "mixed: SI, a layout private to crankfilm "
+        ok = cf_h5_string_attribute(h, set, "description", description) == 0 &&
+             cf_h5_string_attribute(h, set, "units", "mixed: SI, a layout private to crankfilm "
                                                    "(cf_run_state_from_values reads it)") == 0 &&
-             put_double_attribute(h, set, "t", cf_run_state_time(state)) == 0 &&
-             put_double_attribute(h, set, "theta", cf_run_state_theta(state)) == 0;
+             cf_h5_double_attribute(h, set, "t", cf_run_state_time(state)) == 0 &&
+             cf_h5_double_attribute(h, set, "theta", cf_run_state_theta(state)) == 0;
     if (set >= 0 && H5Dclose(set) < 0)
         ok = 0;
     if (space >= 0)
@@ -136,18 +90,18 @@ static int put_state(h5_context *h, hid_t file, const char *name, const cf_run_s
 static int build_file(h5_context *h, hid_t file, const cf_state_file *c)
 {
     const cf_run_state *where = c->joint ? c->joint : c->ideal;
-    int ok = put_string_attribute(h, file, "format", STATE_FORMAT) == 0 &&
-             put_double_attribute(h, file, "format_version", STATE_FORMAT_VERSION) == 0 &&
-             put_string_attribute(h, file, "crankfilm_version", cf_version()) == 0 &&
-             put_string_attribute(h, file, "description",
+    int ok = cf_h5_string_attribute(h, file, "format", STATE_FORMAT) == 0 &&
+             cf_h5_double_attribute(h, file, "format_version", STATE_FORMAT_VERSION) == 0 &&
+             cf_h5_string_attribute(h, file, "crankfilm_version", cf_version()) == 0 &&
+             cf_h5_string_attribute(h, file, "description",
                                   "crankfilm: where a run stopped, to continue it with "
                                   "crankfilm run CASE.ini --restart FILE") == 0 &&
-             put_string_attribute(h, file, "resolved_ini", c->resolved_case ? c->resolved_case : "") == 0;
+             cf_h5_string_attribute(h, file, "resolved_ini", c->resolved_case ? c->resolved_case : "") == 0;
     if (ok && where) {
         double revolutions = (cf_run_state_theta(where) - cf_run_state_start_angle(where)) / (2 * CF_PI);
-        ok = put_double_attribute(h, file, "t", cf_run_state_time(where)) == 0 &&
-             put_double_attribute(h, file, "theta", cf_run_state_theta(where)) == 0 &&
-             put_double_attribute(h, file, "revolutions", revolutions) == 0;
+        ok = cf_h5_double_attribute(h, file, "t", cf_run_state_time(where)) == 0 &&
+             cf_h5_double_attribute(h, file, "theta", cf_run_state_theta(where)) == 0 &&
+             cf_h5_double_attribute(h, file, "revolutions", revolutions) == 0;
     }
     if (ok && c->ideal)
         ok = put_state(h, file, "ideal", c->ideal, "the ideal model's state where it stopped") == 0;
@@ -236,7 +190,7 @@ static int get_string_attribute(h5_context *h, hid_t object, const char *name, i
         snprintf(why, sizeof why, "it has no attribute '%s'", name);
         return required ? bad(h, why) : 0;
     }
-    hid_t attr = H5Aopen(object, name, H5P_DEFAULT), ftype = -1, mtype = string_type();
+    hid_t attr = H5Aopen(object, name, H5P_DEFAULT), ftype = -1, mtype = cf_h5_string_type();
     char *value = NULL;
     int ok = attr >= 0 && (ftype = H5Aget_type(attr)) >= 0 && mtype >= 0 &&
              H5Tget_class(ftype) == H5T_STRING && H5Tis_variable_str(ftype) > 0 &&
@@ -264,7 +218,7 @@ static int get_string_dataset(h5_context *h, hid_t file, const char *name, char 
     *out = NULL;
     if (H5Lexists(file, "tables", H5P_DEFAULT) <= 0 || H5Lexists(file, name, H5P_DEFAULT) <= 0)
         return 0;
-    hid_t set = H5Dopen2(file, name, H5P_DEFAULT), ftype = -1, mtype = string_type(), space = -1;
+    hid_t set = H5Dopen2(file, name, H5P_DEFAULT), ftype = -1, mtype = cf_h5_string_type(), space = -1;
     char *value = NULL;
     int ok = set >= 0 && (ftype = H5Dget_type(set)) >= 0 && mtype >= 0 && (space = H5Dget_space(set)) >= 0 &&
              H5Tget_class(ftype) == H5T_STRING && H5Tis_variable_str(ftype) > 0 &&
