@@ -124,7 +124,8 @@ static void classical_rotation(void)
         double pmax = 3 * mu * omega * L * L * eps * sin(theta) /
                       (4 * c * c * pow(1 + eps * cos(theta), 3));
         CHECK_NEAR(r.p_max, pmax, 1e-10 * pmax);
-        CHECK_NEAR(remainder(r.p_max_angle - (theta - CF_PI), 2 * CF_PI), 0.0, 1e-6);
+        /* The maximum is the zero of the slope, located to rounding. */
+        CHECK_NEAR(remainder(r.p_max_angle - (theta - CF_PI), 2 * CF_PI), 0.0, 1e-12);
 
         /* Half-Sommerfeld long bearing. */
         double lr = -12 * mu * omega * R * R * R * L * eps * eps / (c * c * (2 + eps * eps) * one);
@@ -221,8 +222,9 @@ static void symmetries(const cf_film_type *type)
     cf_film_result rev = solve(film, 0.6 * c, 0, 0, 0, -400.0);
     CHECK_NEAR(rev.force[0], fwd.force[0], 1e-12 * fabs(fwd.force[0]));
     CHECK_NEAR(rev.force[1], -fwd.force[1], 1e-12 * fabs(fwd.force[1]));
-    /* A smooth maximum is located only to about sqrt(machine epsilon). */
-    CHECK_NEAR(rev.p_max_angle, -fwd.p_max_angle, 1e-7);
+    /* The short film locates its maximum as the zero of the slope, to
+     * rounding; the long film's comes from a closed-form stationary point. */
+    CHECK_NEAR(rev.p_max_angle, -fwd.p_max_angle, 1e-12);
     CHECK_NEAR(rev.p_max, fwd.p_max, 1e-12 * fwd.p_max);
     /* Turning the whole state turns the force (no preferred direction). */
     const double ex = 0.4 * c, ey = 0.2 * c, vx = 0.01, vy = -0.02, w = 150.0, turn = 2.1;
