@@ -510,64 +510,40 @@ done:
     return ok ? 0 : -1;
 }
 
-/* The file is built in memory (HDF5's core driver, no backing store) and
- * written out through a cf_atomic_file: every write is then ours and
- * checked, a full disk is an error naming the file, and HDF5 is never left
- * holding a file it cannot flush (it would complain at exit). */
+typedef struct {
+    const cf_field_recorder *recorder;
+    const cf_field_file_info *info;
+} fields_file;
+
+/* fields.h5's contents: root attributes, /grid, /snapshots, /midplane. */
+static int build_fields_file(h5_context *h, hid_t file, const void *user)
+{
+    const fields_file *ff = user;
+    const cf_field_recorder *r = ff->recorder;
+    const cf_field_file_info *info = ff->info;
+    int ok =
+         cf_h5_string_attribute(h, file, "description",
+                             "crankfilm pressure fields of the rod-slider pin's oil film, last revolution") ==
+             0 &&
+         cf_h5_string_attribute(h, file, "crankfilm_version", cf_version()) == 0 &&
+         cf_h5_string_attribute(h, file, "film_model", info && info->film_model ? info->film_model : "") == 0 &&
+         cf_h5_string_attribute(h, file, "cavitation", info && info->cavitation ? info->cavitation : "") == 0 &&
+         cf_h5_double_attribute(h, file, "radius", r->bearing.radius) == 0 &&
+         cf_h5_double_attribute(h, file, "length", r->bearing.length) == 0 &&
+         cf_h5_double_attribute(h, file, "clearance", r->bearing.clearance) == 0 &&
+         cf_h5_double_attribute(h, file, "viscosity", r->bearing.viscosity) == 0 &&
+         cf_h5_string_attribute(h, file, "units",
+                             "radius, length, clearance: m; viscosity: Pa s; each dataset has its own") == 0;
+    ok = ok && write_grid(h, file, r) == 0 && write_snapshots(h, file, r) == 0 &&
+         write_midplane(h, file, r) == 0;
+    return ok ? 0 : -1;
+}
+
 cf_status cf_field_recorder_write_hdf5(const cf_field_recorder *r, const cf_field_file_info *info,
                                        const char *directory, const char *name, cf_error *err)
 {
-    char what[64];
-    h5_context h = {what, err, CF_OK};
-    hid_t fapl = -1, file = -1;
-    void *image = NULL;
-    ssize_t size = -1;
-    int ok;
-
-    snprintf(what, sizeof what, "%s (in memory)", name);
-    /* The library does not print: HDF5's error stack printing is off
-     * while we build the file, and restored after. */
-    H5E_BEGIN_TRY
-    {
-        ok = (fapl = H5Pcreate(H5P_FILE_ACCESS)) >= 0 && H5Pset_fapl_core(fapl, 1 << 20, 0) >= 0 &&
-             (file = H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl)) >= 0;
-        if (!ok)
-            h5_fail(&h, "create a file in memory");
-        ok = ok &&
-             cf_h5_string_attribute(&h, file, "description",
-                                 "crankfilm pressure fields of the rod-slider pin's oil film, last revolution") ==
-                 0 &&
-             cf_h5_string_attribute(&h, file, "crankfilm_version", cf_version()) == 0 &&
-             cf_h5_string_attribute(&h, file, "film_model", info && info->film_model ? info->film_model : "") == 0 &&
-             cf_h5_string_attribute(&h, file, "cavitation", info && info->cavitation ? info->cavitation : "") == 0 &&
-             cf_h5_double_attribute(&h, file, "radius", r->bearing.radius) == 0 &&
-             cf_h5_double_attribute(&h, file, "length", r->bearing.length) == 0 &&
-             cf_h5_double_attribute(&h, file, "clearance", r->bearing.clearance) == 0 &&
-             cf_h5_double_attribute(&h, file, "viscosity", r->bearing.viscosity) == 0 &&
-             cf_h5_string_attribute(&h, file, "units",
-                                 "radius, length, clearance: m; viscosity: Pa s; each dataset has its own") == 0;
-        ok = ok && write_grid(&h, file, r) == 0 && write_snapshots(&h, file, r) == 0 &&
-             write_midplane(&h, file, r) == 0;
-        if (ok && (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0 || (size = H5Fget_file_image(file, NULL, 0)) <= 0))
-            ok = h5_fail(&h, "finish the file image") == 0;
-        if (ok && !(image = malloc((size_t)size)))
-            h.status = no_memory(err), ok = 0;
-        if (ok && H5Fget_file_image(file, image, (size_t)size) != size)
-            ok = h5_fail(&h, "copy the file image") == 0;
-        if (file >= 0 && H5Fclose(file) < 0 && ok)
-            ok = h5_fail(&h, "close the file") == 0;
-        if (fapl >= 0)
-            H5Pclose(fapl);
-    }
-    H5E_END_TRY;
-    if (!ok) {
-        free(image);
-        return h.status != CF_OK ? h.status : cf_error_set(err, CF_ERR_IO, "building %s failed (HDF5)", name);
-    }
-
-    cf_status st = cf_atomic_write(directory, name, image, (size_t)size, err);
-    free(image);
-    return st;
+    const fields_file ff = {r, info};
+    return cf_h5_write_file(directory, name, 1 << 20, build_fields_file, &ff, err);
 }
 
 /* ------------------------------------------------------------------ CSV */

@@ -3,6 +3,11 @@
  */
 #include "output_h5.h"
 
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "output_internal.h"
+
 int cf_h5_write_fail(h5_context *h, const char *what)
 {
     if (h->status == CF_OK)
@@ -47,4 +52,46 @@ int cf_h5_double_attribute(h5_context *h, hid_t object, const char *name, double
     if (space >= 0)
         H5Sclose(space);
     return ok ? 0 : cf_h5_write_fail(h, "write an attribute");
+}
+
+cf_status cf_h5_write_file(const char *directory, const char *name, size_t increment,
+                           cf_h5_builder build, const void *user, cf_error *err)
+{
+    char what[96];
+    h5_context h = {what, err, CF_OK};
+    hid_t fapl = -1, file = -1;
+    void *image = NULL;
+    ssize_t size = -1;
+    int ok;
+
+    snprintf(what, sizeof what, "%s (in memory)", name);
+    H5E_BEGIN_TRY
+    {
+        ok = (fapl = H5Pcreate(H5P_FILE_ACCESS)) >= 0 && H5Pset_fapl_core(fapl, increment, 0) >= 0 &&
+             (file = H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl)) >= 0;
+        if (!ok)
+            cf_h5_write_fail(&h, "create a file in memory");
+        ok = ok && build(&h, file, user) == 0;
+        if (ok && (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0 || (size = H5Fget_file_image(file, NULL, 0)) <= 0))
+            ok = cf_h5_write_fail(&h, "finish the file image") == 0;
+        if (ok && !(image = malloc((size_t)size))) {
+            h.status = cf_error_set(err, CF_ERR_NOMEM, "out of memory writing %s", name);
+            ok = 0;
+        }
+        if (ok && H5Fget_file_image(file, image, (size_t)size) != size)
+            ok = cf_h5_write_fail(&h, "copy the file image") == 0;
+        if (file >= 0 && H5Fclose(file) < 0 && ok)
+            ok = cf_h5_write_fail(&h, "close the file") == 0;
+        if (fapl >= 0)
+            H5Pclose(fapl);
+    }
+    H5E_END_TRY;
+    if (!ok) {
+        free(image);
+        return h.status != CF_OK ? h.status
+                                 : cf_error_set(err, CF_ERR_IO, "building %s failed (HDF5)", name);
+    }
+    cf_status status = cf_atomic_write(directory, name, image, (size_t)size, err);
+    free(image);
+    return status;
 }

@@ -27,4 +27,16 @@ hid_t cf_h5_string_type(void);
 int cf_h5_string_attribute(h5_context *h, hid_t object, const char *name, const char *value);
 int cf_h5_double_attribute(h5_context *h, hid_t object, const char *name, double value);
 
+/* Fills an open file; 0, or -1 with the failure recorded in h. */
+typedef int (*cf_h5_builder)(h5_context *h, hid_t file, const void *user);
+
+/* Builds DIRECTORY/NAME in memory (HDF5's core driver, no backing store,
+ * growing by `increment` bytes) with `build`, then writes it out through a
+ * cf_atomic_file: every write is then ours and checked, a full disk is an
+ * error naming the file, and HDF5 is never left holding a file it cannot
+ * flush (it would complain at exit).  HDF5's error printing is off while
+ * the file is built. */
+cf_status cf_h5_write_file(const char *directory, const char *name, size_t increment,
+                           cf_h5_builder build, const void *user, cf_error *err);
+
 #endif

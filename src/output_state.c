@@ -87,8 +87,9 @@ static int put_state(h5_context *h, hid_t file, const char *name, const cf_run_s
     return ok ? 0 : write_fail(h, "write a dataset");
 }
 
-static int build_file(h5_context *h, hid_t file, const cf_state_file *c)
+static int build_file(h5_context *h, hid_t file, const void *contents)
 {
+    const cf_state_file *c = contents;
     const cf_run_state *where = c->joint ? c->joint : c->ideal;
     int ok = cf_h5_string_attribute(h, file, "format", STATE_FORMAT) == 0 &&
              cf_h5_double_attribute(h, file, "format_version", STATE_FORMAT_VERSION) == 0 &&
@@ -124,43 +125,7 @@ static int build_file(h5_context *h, hid_t file, const cf_state_file *c)
 cf_status cf_state_file_write(const cf_state_file *contents, const char *directory, const char *name,
                               cf_error *err)
 {
-    char what[80];
-    h5_context h = {what, err, CF_OK};
-    hid_t fapl = -1, file = -1;
-    void *image = NULL;
-    ssize_t size = -1;
-    int ok;
-
-    snprintf(what, sizeof what, "%s (in memory)", name);
-    H5E_BEGIN_TRY
-    {
-        ok = (fapl = H5Pcreate(H5P_FILE_ACCESS)) >= 0 && H5Pset_fapl_core(fapl, 1 << 16, 0) >= 0 &&
-             (file = H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl)) >= 0;
-        if (!ok)
-            write_fail(&h, "create a file in memory");
-        ok = ok && build_file(&h, file, contents) == 0;
-        if (ok && (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0 || (size = H5Fget_file_image(file, NULL, 0)) <= 0))
-            ok = write_fail(&h, "finish the file image") == 0;
-        if (ok && !(image = malloc((size_t)size))) {
-            h.status = cf_error_set(err, CF_ERR_NOMEM, "out of memory writing %s", name);
-            ok = 0;
-        }
-        if (ok && H5Fget_file_image(file, image, (size_t)size) != size)
-            ok = write_fail(&h, "copy the file image") == 0;
-        if (file >= 0 && H5Fclose(file) < 0 && ok)
-            ok = write_fail(&h, "close the file") == 0;
-        if (fapl >= 0)
-            H5Pclose(fapl);
-    }
-    H5E_END_TRY;
-    if (!ok) {
-        free(image);
-        return h.status != CF_OK ? h.status : cf_error_set(err, CF_ERR_IO, "building %s failed (HDF5)", name);
-    }
-
-    cf_status st = cf_atomic_write(directory, name, image, (size_t)size, err);
-    free(image);
-    return st;
+    return cf_h5_write_file(directory, name, 1 << 16, build_file, contents, err);
 }
 
 /* ------------------------------------------------------------- reading */
