@@ -21,6 +21,11 @@ enum {
 /* %.*g of v, or "n/a" when v is not finite: the terminal never shows NaN. */
 const char *cli_num(char *buf, size_t size, double v, int digits);
 
+/* The default output folder of a case: out/<case file name without .ini>
+ * followed by suffix ("" for run, "-sweep" for sweep); malloc'ed, NULL if
+ * out of memory. */
+char *cli_default_dir(const char *case_path, const char *suffix);
+
 /* ---------------------------------------------------------- progress bar */
 
 typedef struct {

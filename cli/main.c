@@ -208,8 +208,7 @@ static int parse_args(int argc, char **argv, cli_args *a)
     return 0;
 }
 
-/* ./out/<case file name without .ini> */
-static char *default_output_dir(const char *case_path)
+char *cli_default_dir(const char *case_path, const char *suffix)
 {
     const char *base = strrchr(case_path, '/');
     base = base ? base + 1 : case_path;
@@ -220,9 +219,10 @@ static char *default_output_dir(const char *case_path)
         base = "case";
         n = 4;
     }
-    char *dir = malloc(n + 5);
+    size_t size = n + strlen(suffix) + 5;
+    char *dir = malloc(size);
     if (dir)
-        snprintf(dir, n + 5, "out/%.*s", (int)n, base);
+        snprintf(dir, size, "out/%.*s%s", (int)n, base, suffix);
     return dir;
 }
 
@@ -391,7 +391,7 @@ static int command_run(const cli_args *a)
     char *dir_owned = NULL;
     const char *dir = a->output_dir;
     if (!dir) {
-        dir = dir_owned = default_output_dir(path);
+        dir = dir_owned = cli_default_dir(path, "");
         if (!dir) {
             fprintf(stderr, "crankfilm: out of memory\n");
             return CLI_EXIT_USAGE;

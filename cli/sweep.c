@@ -299,24 +299,6 @@ static int parse_sweep_args(int argc, char **argv, int command_index, sweep_args
     return 0;
 }
 
-/* ./out/<case file name without .ini>-sweep */
-static char *default_sweep_dir(const char *case_path)
-{
-    const char *base = strrchr(case_path, '/');
-    base = base ? base + 1 : case_path;
-    size_t n = strlen(base);
-    if (n > 4 && !strcmp(base + n - 4, ".ini"))
-        n -= 4;
-    if (n == 0) {
-        base = "case";
-        n = 4;
-    }
-    char *dir = malloc(n + 12);
-    if (dir)
-        snprintf(dir, n + 12, "out/%.*s-sweep", (int)n, base);
-    return dir;
-}
-
 /* ----------------------------------------------------------- case folders */
 
 static char *path_join(const char *a, const char *b)
@@ -738,7 +720,7 @@ static int sweep_main(int argc, char **argv, int command_index, sweep_mpi *mpi)
         goto done;
     }
     const char *dir = args.output_dir;
-    if (!dir && !(dir = dir_owned = default_sweep_dir(args.case_path)))
+    if (!dir && !(dir = dir_owned = cli_default_dir(args.case_path, "-sweep")))
         goto done;
 
     if (cf_units_create(&units, &err) != CF_OK || cf_sweep_create(&sweep, &err) != CF_OK) {
