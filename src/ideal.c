@@ -25,11 +25,31 @@ struct cf_ideal {
     /* Speed table: integral of omega from the table's first row to each
      * row, so theta(t) is one lookup (cf_ideal_prescribed). */
     double *speed_integral;
+    double speed_integral_zero;   /* the same to t = 0 */
     /* A pin resting at a fixed eccentricity: offset of the pin's guide line
      * (d + e_y) and the bore centre's shift from the pin (e_x). */
     double pin_offset, slider_shift;
     cf_run_state *start, *final;   /* restart: where the next run starts, the last ended */
 };
+
+/* Integral of the speed table from its first row to t (inside it): the
+ * trapezoid integral to t's segment's start plus the exact integral of the
+ * linear speed within the segment. */
+static double speed_integral_to(const cf_ideal *model, double t)
+{
+    const cf_table *table = model->drive.speed_table;
+    size_t lo = 0, hi = cf_table_rows(table) - 1;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (cf_table_value(table, mid, 0) <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double t_lo = cf_table_value(table, lo, 0);
+    return model->speed_integral[lo] +
+           (t - t_lo) * 0.5 * (cf_table_value(table, lo, 1) + cf_table_eval(table, 1, t));
+}
 
 /* ---------------------------------------------------------------- model */
 
@@ -66,6 +86,7 @@ cf_status cf_ideal_create(const cf_mechanism *mechanism, const cf_drive *drive,
             double mean = 0.5 * (cf_table_value(table, i, 1) + cf_table_value(table, i - 1, 1));
             m->speed_integral[i] = m->speed_integral[i - 1] + dt * mean;
         }
+        m->speed_integral_zero = speed_integral_to(m, 0.0);   /* the table covers 0 */
     }
     *model = m;
     return CF_OK;
@@ -189,38 +210,10 @@ cf_status cf_ideal_prescribed(const cf_ideal *model, double t, double *theta,
         return cf_error_set(err, CF_ERR_TABLE,
                             "the speed table covers t = %.9g..%.9g s, not t = %.9g s",
                             cf_table_first(table), cf_table_last(table), t);
-    /* Locate t's segment; theta is the trapezoid integral to its start plus
-     * the exact integral of the linear speed within it. */
-    size_t rows = cf_table_rows(table), lo = 0, hi = rows - 1;
-    while (hi - lo > 1) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (cf_table_value(table, mid, 0) <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    double w = cf_table_eval(table, 1, t);
-    double t_lo = cf_table_value(table, lo, 0);
-    double integral_t = model->speed_integral[lo] +
-                        (t - t_lo) * 0.5 * (cf_table_value(table, lo, 1) + w);
-    /* The same integral to t = 0, where theta = initial_angle. */
-    double theta0_integral = 0.0;
-    {
-        size_t l0 = 0, h0 = rows - 1;
-        while (h0 - l0 > 1) {
-            size_t mid = l0 + (h0 - l0) / 2;
-            if (cf_table_value(table, mid, 0) <= 0.0)
-                l0 = mid;
-            else
-                h0 = mid;
-        }
-        double w0 = cf_table_eval(table, 1, 0.0);
-        double t0 = cf_table_value(table, l0, 0);
-        theta0_integral = model->speed_integral[l0] +
-                          (0.0 - t0) * 0.5 * (cf_table_value(table, l0, 1) + w0);
-    }
-    *theta = d->initial_angle + integral_t - theta0_integral;
-    *omega = w;
+    /* theta is the integral of the speed from t = 0, where theta =
+     * initial_angle: the table's integral to t less its integral to 0. */
+    *theta = d->initial_angle + speed_integral_to(model, t) - model->speed_integral_zero;
+    *omega = cf_table_eval(table, 1, t);
     *alpha = cf_table_slope(table, 1, t);
     return CF_OK;
 }
