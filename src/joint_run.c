@@ -180,18 +180,16 @@ static int contact_roots(double t, N_Vector yv, double *g, void *user)
 
 /* --------------------------------------------------------------- switches */
 
-/* Lubricated -> contact at (t, y): fills the contact state, the impulsive
- * drive work and the energy lost. */
-static cf_status to_contact(driver *d, double t, const double *y, double *y_contact,
-                            double *drive_work, double *separation, cf_switch_event *ev,
-                            cf_error *err)
+/* Lubricated -> contact at t, from the lubricated sample there: fills the
+ * contact state, the impulsive drive work and the energy lost. */
+static cf_status to_contact(driver *d, double t, const cf_joint_sample *at_event,
+                            double *y_contact, double *drive_work, double *separation,
+                            cf_switch_event *ev, cf_error *err)
 {
     cf_joint *j = d->j;
     const cf_mechanism *m = &j->mechanism;
-    cf_joint_sample s;
-    cf_status status = cf_joint_eval_lubricated(j, t, y, &s, NULL, err);
-    if (status != CF_OK)
-        return status;
+    const cf_joint_sample s = *at_event;
+    cf_status status;
     /* The pin rests on the eps_c circle: the event is located to the
      * integrator's tolerance (and a segment that starts on the boundary
      * watches a hair above it), so e is put back on the circle; the shift
@@ -231,7 +229,8 @@ static cf_status to_contact(driver *d, double t, const double *y, double *y_cont
         }
     double omega_plus = momentum / inertia, alpha_p;
     if (cf_drive_is_prescribed(&j->drive)) {
-        status = cf_joint_speed(j, t, y, &omega_plus, &alpha_p, err);
+        const double y_crank[2] = {s.theta, s.omega};
+        status = cf_joint_speed(j, t, y_crank, &omega_plus, &alpha_p, err);
         if (status != CF_OK)
             return status;
     }
@@ -627,7 +626,8 @@ static cf_status switch_modes(run *r, double t_event, double *theta_after, cf_er
             status = cf_joint_eval_lubricated(j, t_event, ys, &at_event, NULL, err);
             if (status == CF_OK) {
                 track_extremes(&r->local, &r->cycle, &at_event);
-                status = to_contact(d, t_event, ys, y_new, &drive_work, &separation, &ev, err);
+                status = to_contact(d, t_event, &at_event, y_new, &drive_work, &separation, &ev,
+                                    err);
             }
             if (status != CF_OK)
                 break;
