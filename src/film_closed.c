@@ -178,8 +178,10 @@ cf_status cf_closed_alloc(const char *model, const cf_bearing *bearing,
 void cf_closed_free(void *state)
 {
     cf_closed_state *s = state;
-    if (s)
+    if (s) {
         free(s->pressure);
+        free(s->work);
+    }
     free(s);
 }
 

@@ -52,6 +52,8 @@ typedef struct {
      * state, and for the long bearing its profile's constants. */
     cf_line_of_centres last;
     double profile_constant, profile_offset;
+    double *work;                 /* the long bearing's profile samples */
+    size_t work_size;
 } cf_closed_state;
 
 /* Checks that the model (named for messages) can do what the options ask

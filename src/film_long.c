@@ -101,9 +101,16 @@ static cf_status long_solve(void *state, const cf_bearing *b, const cf_film_inpu
     double distance = eps > 0.0 ? acosh(1.0 / eps) : INFINITY;
     int n = (int)fmin(20000.0, 40.0 / distance) + 64;
     n += n % 2;
-    double *values = malloc((size_t)n * sizeof *values);
-    if (!values)
-        return cf_error_set(err, CF_ERR_NOMEM, "out of memory in the long-bearing film");
+    /* The profile's samples: a buffer kept with the film, grown as eps asks
+     * for more nodes, so a solve does not allocate. */
+    if ((size_t)n > s->work_size) {
+        double *grown = realloc(s->work, (size_t)n * sizeof *grown);
+        if (!grown)
+            return cf_error_set(err, CF_ERR_NOMEM, "out of memory in the long-bearing film");
+        s->work = grown;
+        s->work_size = (size_t)n;
+    }
+    double *values = s->work;
     const double step = 2.0 * CF_PI / n;
     double weighted = 0.0, weight = 0.0;
     for (int i = 0; i < n; ++i) {
@@ -177,7 +184,6 @@ static cf_status long_solve(void *state, const cf_bearing *b, const cf_film_inpu
     s->last = loc;
     s->profile_constant = lp.constant;
     s->profile_offset = lp.offset;
-    free(values);
     return CF_OK;
 }
 
